@@ -1,0 +1,329 @@
+//! `MotionCore`: one stateful estimator per session. Samples in, attitude and bias out.
+//! No I/O and no clock: time comes with the samples.
+
+use crate::bias::{SeedBias, StaticOffset};
+use crate::frames::AccelSign;
+use crate::fused::FusedFilter;
+use crate::integration::Rk4Stepper;
+use crate::params::{Method, Params};
+use crate::rest::RestDetector;
+use crate::sample::{MotionSample, INPUT_STRIDE};
+use nalgebra::{UnitQuaternion, Vector3};
+
+/// Numbers per estimate in a batch result: `[qw, qx, qy, qz, bx, by, bz, flags]`.
+pub const OUTPUT_STRIDE: usize = 8;
+/// `flags` bits.
+pub const FLAG_REST: u32 = 1;
+pub const FLAG_ACCEL_TRUSTED: u32 = 2;
+pub const FLAG_INITIALIZED: u32 = 4;
+
+/// What the core believes after a sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Estimate {
+    /// Device frame → z-up world frame; always finite and unit.
+    pub q: UnitQuaternion<f64>,
+    /// Gyro bias, rad/s.
+    pub bias: Vector3<f64>,
+    pub rest: bool,
+    pub accel_trusted: bool,
+    pub initialized: bool,
+}
+
+impl Estimate {
+    pub fn write(&self, out: &mut [f64]) {
+        let q = self.q.quaternion();
+        out[..OUTPUT_STRIDE].copy_from_slice(&[q.w, q.i, q.j, q.k, self.bias.x, self.bias.y, self.bias.z, self.flags() as f64]);
+    }
+
+    pub fn flags(&self) -> u32 {
+        (self.rest as u32) * FLAG_REST + (self.accel_trusted as u32) * FLAG_ACCEL_TRUSTED + (self.initialized as u32) * FLAG_INITIALIZED
+    }
+}
+
+/// Counts of what came in, for debugging and for the HUD.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Counters {
+    pub samples: u64,
+    /// Samples not used at all: non-finite or non-increasing time.
+    pub ignored: u64,
+    /// Gyro or accelerometer readings clipped or dropped as implausible.
+    pub clipped: u64,
+    /// Gaps over `max_gap_s` (integration restarted).
+    pub gaps: u64,
+    pub heading_refs: u64,
+}
+
+#[derive(Clone, Debug)]
+enum Estimator {
+    Gyro,
+    Static(StaticOffset),
+    Seed(SeedBias),
+    Fused(FusedFilter),
+}
+
+#[derive(Clone, Debug)]
+pub struct MotionCore {
+    params: Params,
+    sign: AccelSign,
+    stepper: Rk4Stepper,
+    rest: RestDetector,
+    estimator: Estimator,
+    /// Committed attitude (the stepper may hold one more interval).
+    q: UnitQuaternion<f64>,
+    initialized: bool,
+    /// Gyro-only methods: world-frame accelerometer sum over the first `init_window_s`.
+    init_sum: Vector3<f64>,
+    init_until: f64,
+    last_t: Option<f64>,
+    calibrate_until: f64,
+    heading_ref: Option<(f64, UnitQuaternion<f64>)>,
+    counters: Counters,
+    latest: Estimate,
+}
+
+impl MotionCore {
+    pub fn new(params: Params) -> Self {
+        let estimator = match params.method {
+            Method::Gyro => Estimator::Gyro,
+            Method::Static => Estimator::Static(StaticOffset::new(params.static_window_s)),
+            Method::Seed => Estimator::Seed(SeedBias::new(params.seed)),
+            Method::Fused => Estimator::Fused(FusedFilter::new(params.fused)),
+        };
+        let sign = if params.accel_sign == 0.0 { AccelSign::default() } else { AccelSign::fixed(params.accel_sign) };
+        MotionCore {
+            params,
+            sign,
+            stepper: Rk4Stepper::new(params.max_gap_s),
+            rest: RestDetector::new(params.rest),
+            estimator,
+            q: UnitQuaternion::identity(),
+            initialized: false,
+            init_sum: Vector3::zeros(),
+            init_until: f64::NEG_INFINITY,
+            last_t: None,
+            calibrate_until: f64::NEG_INFINITY,
+            heading_ref: None,
+            counters: Counters::default(),
+            latest: Estimate {
+                q: UnitQuaternion::identity(),
+                bias: Vector3::zeros(),
+                rest: false,
+                accel_trusted: false,
+                initialized: false,
+            },
+        }
+    }
+
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    pub fn estimate(&self) -> &Estimate {
+        &self.latest
+    }
+
+    pub fn counters(&self) -> Counters {
+        self.counters
+    }
+
+    pub fn accel_sign(&self) -> f64 {
+        self.sign.sign()
+    }
+
+    /// Starts a "hold still" window of `duration_s` (seconds of sample time from the next sample):
+    /// `static` takes its offset from it; `seed` and `fused` treat it as rest.
+    pub fn calibrate(&mut self, duration_s: f64) {
+        let d = if duration_s.is_finite() { duration_s.clamp(0.5, 120.0) } else { 5.0 };
+        self.calibrate_until = self.last_t.unwrap_or(0.0) + d;
+        if let Estimator::Static(s) = &mut self.estimator {
+            s.calibrate(d);
+        }
+    }
+
+    /// Progress of the current calibration, 0..1 (1 when none is running).
+    pub fn calibration_progress(&self) -> f64 {
+        match &self.estimator {
+            Estimator::Static(s) => s.progress(),
+            _ => {
+                let Some(t) = self.last_t else { return 0.0 };
+                if t >= self.calibrate_until { 1.0 } else { 0.0f64.max(1.0 - (self.calibrate_until - t) / 5.0) }
+            }
+        }
+    }
+
+    /// The platform's orientation at time `t` (device → z-up world, its heading absolute when
+    /// `absolute`); used as a heading reference by `fused`.
+    pub fn push_heading_reference(&mut self, t: f64, q: [f64; 4], absolute: bool) {
+        let v = nalgebra::Quaternion::new(q[0], q[1], q[2], q[3]);
+        let n = v.norm();
+        if !absolute || !t.is_finite() || !n.is_finite() || !(n > 0.5 && n < 2.0) {
+            return;
+        }
+        self.counters.heading_refs += 1;
+        self.heading_ref = Some((t, UnitQuaternion::new_unchecked(v / n)));
+    }
+
+    /// Runs a batch of rows `[t, gx, gy, gz, ax, ay, az]` and writes one estimate per row into
+    /// `out` (`OUTPUT_STRIDE` numbers each). A trailing partial row is ignored and counted.
+    pub fn push_batch(&mut self, rows: &[f64], out: &mut Vec<f64>) {
+        out.clear();
+        let chunks = rows.chunks_exact(INPUT_STRIDE);
+        if !chunks.remainder().is_empty() {
+            self.counters.ignored += 1;
+        }
+        out.reserve(rows.len() / INPUT_STRIDE * OUTPUT_STRIDE);
+        let mut buf = [0.0; OUTPUT_STRIDE];
+        for row in chunks {
+            self.push(&MotionSample::from_row(row)).write(&mut buf);
+            out.extend_from_slice(&buf);
+        }
+    }
+
+    /// Takes one sample and returns the estimate at its time.
+    pub fn push(&mut self, s: &MotionSample) -> &Estimate {
+        self.counters.samples += 1;
+        let t = s.t;
+        if !t.is_finite() || self.last_t.is_some_and(|last| t <= last) {
+            self.counters.ignored += 1;
+            return &self.latest;
+        }
+        let dt = self.last_t.map_or(0.0, |last| t - last);
+        self.last_t = Some(t);
+        if dt > self.params.max_gap_s {
+            self.on_gap(dt);
+        }
+        let gyro = s.gyro.map(|g| self.clip_rate(g));
+        let accel = s.accel.and_then(|a| self.accept_accel(a, dt));
+
+        self.rest.update(dt, gyro.as_ref(), accel.as_ref());
+        let calibrating = t <= self.calibrate_until;
+        let rest = self.rest.rest() || calibrating;
+        if let Some(a) = accel {
+            if !self.initialized {
+                self.initialize(&a, t);
+            }
+        }
+        if let Some(g) = gyro {
+            self.integrate(t, dt, g, rest, calibrating);
+        }
+        if let (Some(a), true) = (accel, self.initialized) {
+            let shown = self.stepper.provisional(&self.q, &self.bias());
+            match &mut self.estimator {
+                Estimator::Fused(f) => f.feed_accel(&shown, &a, dt),
+                _ if t <= self.init_until => self.init_sum += shown * a,
+                _ => {}
+            }
+        }
+        if self.initialized && t > self.init_until && self.init_sum != Vector3::zeros() {
+            self.q = tilt_fix(&self.init_sum) * self.q;
+            self.init_sum = Vector3::zeros();
+        }
+        self.publish(rest);
+        &self.latest
+    }
+
+    fn clip_rate(&mut self, g: Vector3<f64>) -> Vector3<f64> {
+        let max = self.params.max_rate_rad_s;
+        let n = g.norm();
+        if n > max {
+            self.counters.clipped += 1;
+            g * (max / n)
+        } else {
+            g
+        }
+    }
+
+    /// Applies the sign (decided from the data) and drops implausible readings.
+    fn accept_accel(&mut self, a: Vector3<f64>, dt: f64) -> Option<Vector3<f64>> {
+        if a.norm() > self.params.max_accel_m_s2 {
+            self.counters.clipped += 1;
+            return None;
+        }
+        if self.sign.update(&a, dt) {
+            // The platform delivers gravity inverted: start the attitude again with the right sign.
+            self.initialized = false;
+        }
+        Some(a * self.sign.sign())
+    }
+
+    fn initialize(&mut self, a: &Vector3<f64>, t: f64) {
+        let up = Vector3::z();
+        self.q = UnitQuaternion::rotation_between(a, &up)
+            .unwrap_or_else(|| UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI));
+        self.stepper.reset();
+        self.initialized = true;
+        self.init_sum = Vector3::zeros();
+        self.init_until = if matches!(self.estimator, Estimator::Fused(_)) { f64::NEG_INFINITY } else { t + self.params.init_window_s };
+        if let Estimator::Fused(f) = &mut self.estimator {
+            f.reset_attitude();
+        }
+    }
+
+    fn integrate(&mut self, t: f64, dt: f64, g: Vector3<f64>, rest: bool, calibrating: bool) {
+        match &mut self.estimator {
+            Estimator::Gyro | Estimator::Fused(_) => {}
+            Estimator::Static(s) => s.update(dt, &g, self.rest.still_now() || calibrating),
+            Estimator::Seed(s) => s.update(dt, &g, rest),
+        }
+        let bias = self.bias();
+        let adv = self.stepper.push(t, g, &bias, &mut self.q);
+        if adv.h <= 0.0 {
+            return;
+        }
+        if let Estimator::Fused(f) = &mut self.estimator {
+            f.predict(&self.q, adv.h, (g - bias).norm());
+            if self.initialized {
+                f.correct_tilt(&mut self.q, adv.h, rest);
+                if rest {
+                    if let Some(mean) = self.rest.gyro_mean() {
+                        f.correct_rest_bias(&mut self.q, &mean);
+                    }
+                }
+                if let Some((t_ref, q_ref)) = self.heading_ref {
+                    if (t - t_ref).abs() < 0.25 {
+                        f.correct_heading(&mut self.q, &q_ref);
+                    }
+                }
+            }
+        }
+    }
+
+    fn on_gap(&mut self, seconds: f64) {
+        self.counters.gaps += 1;
+        self.rest.reset();
+        if let Estimator::Fused(f) = &mut self.estimator {
+            f.on_gap(seconds);
+        }
+    }
+
+    fn bias(&self) -> Vector3<f64> {
+        match &self.estimator {
+            Estimator::Gyro => Vector3::zeros(),
+            Estimator::Static(s) => s.bias(),
+            Estimator::Seed(s) => s.bias(),
+            Estimator::Fused(f) => f.bias(),
+        }
+    }
+
+    fn publish(&mut self, rest: bool) {
+        let bias = self.bias();
+        let shown = self.stepper.provisional(&self.q, &bias);
+        let q = if shown.coords.iter().all(|c| c.is_finite()) { shown } else { self.latest.q };
+        let accel_trusted = match &self.estimator {
+            Estimator::Fused(f) => f.accel_trusted(),
+            _ => false,
+        };
+        self.latest = Estimate {
+            q: UnitQuaternion::new_normalize(q.into_inner()),
+            bias: if bias.iter().all(|b| b.is_finite()) { bias } else { Vector3::zeros() },
+            rest,
+            accel_trusted,
+            initialized: self.initialized,
+        };
+    }
+}
+
+/// The rotation that brings a world-frame accelerometer mean to +z (a pure tilt).
+fn tilt_fix(world_sum: &Vector3<f64>) -> UnitQuaternion<f64> {
+    UnitQuaternion::rotation_between(world_sum, &Vector3::z()).unwrap_or_else(UnitQuaternion::identity)
+}

@@ -1,0 +1,244 @@
+//! Attitude by RK4 on q̇ = ½ q ⊗ ω, as the study did it: one step spans two sample intervals and
+//! uses the rates at t, t + h/2 and t + h (three consecutive samples). Real, uneven timestamps
+//! are used; a lone leftover interval is integrated on its own; nothing is integrated across a gap.
+
+use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+
+/// q̇ = ½ q ⊗ (0, ω), ω in the device (body) frame.
+fn q_dot(q: &Quaternion<f64>, w: &Vector3<f64>) -> Quaternion<f64> {
+    q * Quaternion::from_imag(*w) * 0.5
+}
+
+/// One classic RK4 step of length `h` from `q` with the rates at the start, middle and end.
+/// The result is normalised; a non-finite result leaves `q` unchanged.
+pub fn rk4_step(
+    q: &UnitQuaternion<f64>,
+    w_start: &Vector3<f64>,
+    w_mid: &Vector3<f64>,
+    w_end: &Vector3<f64>,
+    h: f64,
+) -> UnitQuaternion<f64> {
+    let q0 = q.into_inner();
+    let k1 = q_dot(&q0, w_start);
+    let k2 = q_dot(&(q0 + k1 * (h / 2.0)), w_mid);
+    let k3 = q_dot(&(q0 + k2 * (h / 2.0)), w_mid);
+    let k4 = q_dot(&(q0 + k3 * h), w_end);
+    let q1 = q0 + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+    let n = q1.norm();
+    if n.is_finite() && n > 1e-6 {
+        UnitQuaternion::new_unchecked(q1 / n)
+    } else {
+        *q
+    }
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Rate {
+    t: f64,
+    w: Vector3<f64>,
+}
+
+/// What one gyro sample did to the integration.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Advance {
+    /// Seconds of motion committed into the attitude by this sample (0 if it was only held).
+    pub h: f64,
+    /// The sample came after a gap: integration restarted from it.
+    pub gap: bool,
+    /// The sample's time did not advance: it was not used.
+    pub ignored: bool,
+}
+
+/// Pairs samples into RK4 steps. Rates are stored raw and the bias is subtracted when a step is
+/// taken, so a bias estimate that improves in between is used at once.
+#[derive(Clone, Debug)]
+pub struct Rk4Stepper {
+    start: Option<Rate>,
+    mid: Option<Rate>,
+    /// Longest interval between two gyro samples that is still integrated, in seconds.
+    pub max_gap_s: f64,
+}
+
+impl Rk4Stepper {
+    pub fn new(max_gap_s: f64) -> Self {
+        Rk4Stepper { start: None, mid: None, max_gap_s }
+    }
+
+    /// Time of the last gyro sample taken in.
+    pub fn last_t(&self) -> Option<f64> {
+        self.mid.or(self.start).map(|r| r.t)
+    }
+
+    /// Forgets the held samples (the attitude itself lives with the caller).
+    pub fn reset(&mut self) {
+        self.start = None;
+        self.mid = None;
+    }
+
+    /// Takes one raw gyro sample and advances `q` when a step completes.
+    pub fn push(&mut self, t: f64, w_raw: Vector3<f64>, bias: &Vector3<f64>, q: &mut UnitQuaternion<f64>) -> Advance {
+        let new = Rate { t, w: w_raw };
+        let Some(start) = self.start else {
+            self.start = Some(new);
+            return Advance::default();
+        };
+        let last = self.mid.unwrap_or(start);
+        let dt = t - last.t;
+        if !(dt > 0.0) {
+            return Advance { ignored: true, ..Advance::default() };
+        }
+        if dt > self.max_gap_s {
+            // Finish the odd leftover interval, then restart: a stale rate is never stretched.
+            let h = self.mid.map_or(0.0, |mid| {
+                *q = single_interval(q, &start, &mid, bias);
+                mid.t - start.t
+            });
+            self.start = Some(new);
+            self.mid = None;
+            return Advance { h, gap: true, ignored: false };
+        }
+        match self.mid {
+            None => {
+                self.mid = Some(new);
+                Advance::default()
+            }
+            Some(mid) => {
+                let h = t - start.t;
+                let w_mid = rate_at(start.t + h / 2.0, &start, &mid, &new);
+                *q = rk4_step(q, &(start.w - bias), &(w_mid - bias), &(new.w - bias), h);
+                self.start = Some(new);
+                self.mid = None;
+                Advance { h, ..Advance::default() }
+            }
+        }
+    }
+
+    /// `q` advanced through a held (not yet committed) interval: what to show now, without lag.
+    pub fn provisional(&self, q: &UnitQuaternion<f64>, bias: &Vector3<f64>) -> UnitQuaternion<f64> {
+        match (self.start, self.mid) {
+            (Some(start), Some(mid)) => single_interval(q, &start, &mid, bias),
+            _ => *q,
+        }
+    }
+}
+
+/// RK4 over one interval with the rate linearly interpolated at its middle.
+fn single_interval(q: &UnitQuaternion<f64>, a: &Rate, b: &Rate, bias: &Vector3<f64>) -> UnitQuaternion<f64> {
+    let w_mid = (a.w + b.w) * 0.5 - bias;
+    rk4_step(q, &(a.w - bias), &w_mid, &(b.w - bias), b.t - a.t)
+}
+
+/// The rate at time `t` by linear interpolation through three samples (exact at even spacing).
+fn rate_at(t: f64, a: &Rate, b: &Rate, c: &Rate) -> Vector3<f64> {
+    let (p, r) = if t <= b.t { (a, b) } else { (b, c) };
+    let span = r.t - p.t;
+    if span <= 0.0 {
+        return b.w;
+    }
+    let f = ((t - p.t) / span).clamp(0.0, 1.0);
+    p.w + (r.w - p.w) * f
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn closed_form(w: Vector3<f64>, t: f64) -> UnitQuaternion<f64> {
+        UnitQuaternion::from_scaled_axis(w * t)
+    }
+
+    #[test]
+    fn rk4_matches_closed_form_at_constant_rate() {
+        // 0.5 rad/s about a skew axis, 60 Hz for 10 s: error < 1e-9 rad.
+        let w = Vector3::new(0.3, -0.2, 0.346410161513775);
+        let mut q = UnitQuaternion::identity();
+        let mut s = Rk4Stepper::new(0.3);
+        let zero = Vector3::zeros();
+        let n = 600;
+        for i in 0..=n {
+            s.push(i as f64 / 60.0, w, &zero, &mut q);
+        }
+        let err = q.angle_to(&closed_form(w, n as f64 / 60.0));
+        assert!(err < 1e-9, "error {err:e} rad");
+    }
+
+    #[test]
+    fn rk4_error_at_fast_turns_is_fourth_order() {
+        // 3 rad/s: one RK4 step is ~h^5 accurate, so halving h cuts the error ~16x after 10 s... per step 32x.
+        let w = Vector3::new(0.0, 3.0, 0.0);
+        let run = |rate: f64| {
+            let mut q = UnitQuaternion::identity();
+            let mut s = Rk4Stepper::new(0.3);
+            let n = (10.0 * rate) as usize;
+            for i in 0..=n {
+                s.push(i as f64 / rate, w, &Vector3::zeros(), &mut q);
+            }
+            q.angle_to(&closed_form(w, 10.0))
+        };
+        let (e60, e120) = (run(60.0), run(120.0));
+        assert!(e60 < 1e-5, "{e60:e}");
+        assert!(e60 / e120 > 12.0, "ratio {}", e60 / e120);
+    }
+
+    #[test]
+    fn steps_span_two_intervals_and_hold_the_odd_one() {
+        let mut s = Rk4Stepper::new(0.3);
+        let mut q = UnitQuaternion::identity();
+        let w = Vector3::new(0.0, 0.0, 1.0);
+        let z = Vector3::zeros();
+        assert_eq!(s.push(0.00, w, &z, &mut q).h, 0.0);
+        assert_eq!(s.push(0.02, w, &z, &mut q).h, 0.0);
+        assert!((s.push(0.04, w, &z, &mut q).h - 0.04).abs() < 1e-15);
+        assert!((q.angle() - 0.04).abs() < 1e-9);
+        s.push(0.06, w, &z, &mut q);
+        let shown = s.provisional(&q, &z);
+        assert!((shown.angle() - 0.06).abs() < 1e-9, "held interval is shown");
+        assert!((q.angle() - 0.04).abs() < 1e-9, "but not committed");
+    }
+
+    #[test]
+    fn uneven_timestamps_use_real_times() {
+        let w = Vector3::new(0.7, 0.0, 0.0);
+        let mut s = Rk4Stepper::new(0.3);
+        let mut q = UnitQuaternion::identity();
+        let mut t = 0.0;
+        let mut i = 0u32;
+        while t < 5.0 {
+            s.push(t, w, &Vector3::zeros(), &mut q);
+            i += 1;
+            t += 0.0167 + 0.004 * ((i * 7919 % 13) as f64 / 13.0 - 0.5);
+        }
+        let last = s.last_t().unwrap();
+        let shown = s.provisional(&q, &Vector3::zeros());
+        assert!(shown.angle_to(&closed_form(w, last)) < 1e-9);
+    }
+
+    #[test]
+    fn gap_is_not_integrated_and_leftover_is() {
+        let w = Vector3::new(0.0, 1.0, 0.0);
+        let mut s = Rk4Stepper::new(0.3);
+        let mut q = UnitQuaternion::identity();
+        let z = Vector3::zeros();
+        for i in 0..=3 {
+            s.push(i as f64 * 0.1, w, &z, &mut q); // Firefox-like 100 ms
+        }
+        // 0.0..0.2 committed, 0.3 held; then the tab is hidden for 120 s.
+        let a = s.push(120.3, w, &z, &mut q);
+        assert!(a.gap);
+        assert!((a.h - 0.1).abs() < 1e-12, "leftover interval committed");
+        assert!((q.angle() - 0.3).abs() < 1e-6, "nothing across the gap");
+        assert!(s.push(120.3, w, &z, &mut q).ignored, "repeated t");
+        assert!(s.push(119.0, w, &z, &mut q).ignored, "backwards t");
+    }
+
+    #[test]
+    fn bias_is_subtracted() {
+        let mut s = Rk4Stepper::new(0.3);
+        let mut q = UnitQuaternion::identity();
+        let b = Vector3::new(0.01, -0.02, 0.05);
+        for i in 0..=120 {
+            s.push(i as f64 / 60.0, b, &b, &mut q);
+        }
+        assert!(q.angle() < 1e-15);
+    }
+}

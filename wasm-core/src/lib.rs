@@ -1,0 +1,17 @@
+//! PanoWalk motion core: phone attitude (and, later, steps) from DeviceMotion samples.
+//!
+//! Plain Rust types, no I/O and no clock; `wasm` is a thin wasm-bindgen facade over [`MotionCore`].
+
+pub mod bias;
+pub mod core;
+pub mod frames;
+pub mod fused;
+pub mod integration;
+pub mod params;
+pub mod rest;
+pub mod sample;
+mod wasm;
+
+pub use crate::core::{Estimate, MotionCore, OUTPUT_STRIDE};
+pub use crate::params::{Method, Params};
+pub use crate::sample::{MotionSample, INPUT_STRIDE};

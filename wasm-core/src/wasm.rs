@@ -1,0 +1,116 @@
+//! The JavaScript face of the core: a thin wasm-bindgen layer over `crate::core::MotionCore`.
+//! State stays in Rust; JavaScript pushes batches of samples and reads small results.
+
+use crate::core::{self, OUTPUT_STRIDE};
+use crate::params::{Method, Params};
+use crate::sample::MotionSample;
+use wasm_bindgen::prelude::*;
+
+#[wasm_bindgen]
+pub struct MotionCore {
+    inner: core::MotionCore,
+    out: Vec<f64>,
+}
+
+/// Options of a new core. `method`: "gyro" | "static" | "seed" | "fused";
+/// `accel_sign`: 0 = decide from the data, ±1 = fixed.
+fn params(method: &str, heading_aid: bool, accel_sign: f64) -> Result<Params, String> {
+    let m = Method::parse(method).ok_or_else(|| format!("unknown method {method:?} (use gyro, static, seed or fused)"))?;
+    let mut p = Params::with_method(m);
+    p.fused.heading_aid = heading_aid;
+    p.accel_sign = if accel_sign.is_finite() { accel_sign.signum() * (accel_sign != 0.0) as i32 as f64 } else { 0.0 };
+    Ok(p)
+}
+
+#[wasm_bindgen]
+impl MotionCore {
+    #[wasm_bindgen(constructor)]
+    pub fn new(method: &str, heading_aid: Option<bool>, accel_sign: Option<f64>) -> Result<MotionCore, JsError> {
+        let p = params(method, heading_aid.unwrap_or(true), accel_sign.unwrap_or(0.0)).map_err(|e| JsError::new(&e))?;
+        Ok(MotionCore { inner: core::MotionCore::new(p), out: Vec::new() })
+    }
+
+    /// Numbers per input row: `[t, gx, gy, gz, ax, ay, az]` (s, rad/s, m/s²; NaN = missing).
+    #[wasm_bindgen(js_name = inputStride)]
+    pub fn input_stride() -> usize {
+        crate::sample::INPUT_STRIDE
+    }
+
+    /// Numbers per estimate: `[qw, qx, qy, qz, bx, by, bz, flags]`.
+    #[wasm_bindgen(js_name = outputStride)]
+    pub fn output_stride() -> usize {
+        OUTPUT_STRIDE
+    }
+
+    /// Runs a batch of rows; returns one estimate per row.
+    #[wasm_bindgen(js_name = pushBatch)]
+    pub fn push_batch(&mut self, rows: &[f64]) -> Vec<f64> {
+        self.inner.push_batch(rows, &mut self.out);
+        std::mem::take(&mut self.out)
+    }
+
+    /// Takes one sample; read the result with the getters or `estimate()`.
+    pub fn push(&mut self, t: f64, gx: f64, gy: f64, gz: f64, ax: f64, ay: f64, az: f64) {
+        self.inner.push(&MotionSample::from_row(&[t, gx, gy, gz, ax, ay, az]));
+    }
+
+    /// Writes the latest estimate into `out` (`OUTPUT_STRIDE` numbers), without allocating.
+    #[wasm_bindgen(js_name = readEstimate)]
+    pub fn read_estimate(&self, out: &mut [f64]) {
+        if out.len() >= OUTPUT_STRIDE {
+            self.inner.estimate().write(out);
+        }
+    }
+
+    /// The platform's own orientation (device → z-up world, `[w, x, y, z]`), a heading reference.
+    #[wasm_bindgen(js_name = pushHeadingReference)]
+    pub fn push_heading_reference(&mut self, t: f64, w: f64, x: f64, y: f64, z: f64, absolute: bool) {
+        self.inner.push_heading_reference(t, [w, x, y, z], absolute);
+    }
+
+    /// Starts a "hold still" calibration of `duration_s` seconds.
+    pub fn calibrate(&mut self, duration_s: f64) {
+        self.inner.calibrate(duration_s);
+    }
+
+    #[wasm_bindgen(js_name = calibrationProgress)]
+    pub fn calibration_progress(&self) -> f64 {
+        self.inner.calibration_progress()
+    }
+
+    /// `[w, x, y, z]`, device → z-up world.
+    pub fn quaternion(&self) -> Vec<f64> {
+        let q = self.inner.estimate().q;
+        vec![q.w, q.i, q.j, q.k]
+    }
+
+    /// Gyro bias estimate, rad/s.
+    pub fn bias(&self) -> Vec<f64> {
+        self.inner.estimate().bias.as_slice().to_vec()
+    }
+
+    pub fn rest(&self) -> bool {
+        self.inner.estimate().rest
+    }
+
+    #[wasm_bindgen(js_name = accelTrusted)]
+    pub fn accel_trusted(&self) -> bool {
+        self.inner.estimate().accel_trusted
+    }
+
+    #[wasm_bindgen(js_name = accelSign)]
+    pub fn accel_sign(&self) -> f64 {
+        self.inner.accel_sign()
+    }
+
+    /// `[samples, ignored, clipped, gaps, heading references]`.
+    pub fn counters(&self) -> Vec<f64> {
+        let c = self.inner.counters();
+        vec![c.samples as f64, c.ignored as f64, c.clipped as f64, c.gaps as f64, c.heading_refs as f64]
+    }
+
+    #[wasm_bindgen(js_name = samplesSeen)]
+    pub fn samples_seen(&self) -> f64 {
+        self.inner.counters().samples as f64
+    }
+}
