@@ -10,6 +10,7 @@ pub mod integration;
 pub mod params;
 pub mod rest;
 pub mod sample;
+pub mod steps;
 mod wasm;
 
 pub use crate::core::{Estimate, MotionCore, OUTPUT_STRIDE};

@@ -1,0 +1,28 @@
+#!/usr/bin/env node
+// Builds wasm-core once, for the browser and Node alike: cargo (wasm32, release) then wasm-bindgen
+// --target web into wasm-core/pkg/. Node loads the same files with an explicit initSync.
+
+import { spawnSync } from "node:child_process";
+import { statSync, readdirSync, existsSync } from "node:fs";
+import { dirname, join } from "node:path";
+import { fileURLToPath } from "node:url";
+
+const root = join(dirname(fileURLToPath(import.meta.url)), "..");
+const wasm = join(root, "target/wasm32-unknown-unknown/release/panowalk_core.wasm");
+const pkg = join(root, "wasm-core/pkg");
+
+function run(cmd, args) {
+  const r = spawnSync(cmd, args, { cwd: root, stdio: "inherit" });
+  if (r.status !== 0) {
+    console.error(`[build] '${cmd} ${args.join(" ")}' failed`);
+    process.exit(1);
+  }
+}
+
+run("cargo", ["build", "--release", "--target", "wasm32-unknown-unknown", "-p", "panowalk-core"]);
+const newest = (dir) => Math.max(...readdirSync(dir).map((f) => statSync(join(dir, f)).mtimeMs));
+if (!existsSync(join(pkg, "panowalk_core_bg.wasm")) || statSync(wasm).mtimeMs > newest(pkg)) {
+  run("wasm-bindgen", ["--target", "web", "--out-dir", pkg, wasm]);
+}
+const size = statSync(join(pkg, "panowalk_core_bg.wasm")).size;
+console.log(`[build] wasm-core/pkg/panowalk_core_bg.wasm ${(size / 1024).toFixed(1)} KiB`);

@@ -1,0 +1,14 @@
+// Loads the WASM core in Node: the same --target web build the browser uses, with an explicit init.
+
+import { readFileSync } from "node:fs";
+import { dirname, join } from "node:path";
+import { fileURLToPath } from "node:url";
+import { initSync, MotionCore } from "../wasm-core/pkg/panowalk_core.js";
+
+const wasmPath = join(dirname(fileURLToPath(import.meta.url)), "../wasm-core/pkg/panowalk_core_bg.wasm");
+initSync({ module: readFileSync(wasmPath) });
+
+export const METHODS = ["gyro", "static", "seed", "fused"];
+export const FLAG_REST = 1;
+export const FLAG_ACCEL_TRUSTED = 2;
+export { MotionCore };

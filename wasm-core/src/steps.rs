@@ -1,0 +1,1 @@
+//! Step detection from accelerationIncludingGravity (issue 4): not written yet.
