@@ -12,7 +12,7 @@ const DEG = Math.PI / 180;
  */
 export function cameraQuaternion(coreQ, screenAngleDeg, dragYaw, dragPitch, out) {
   // a = q_x(−π/2) · q
-  const [qw, qx, qy, qz] = coreQ;
+  const qw = coreQ[0], qx = coreQ[1], qy = coreQ[2], qz = coreQ[3]; // indexed: no iterator per frame
   let aw = H * (qw + qx);
   let ax = H * (qx - qw);
   let ay = H * (qy + qz);
@@ -44,7 +44,8 @@ export function cameraQuaternion(coreQ, screenAngleDeg, dragYaw, dragPitch, out)
 
 /**
  * Yaw and pitch of a camera quaternion in degrees: yaw of the view direction clockwise from three
- * −Z seen from above (positive = looking to the right), pitch above the horizon. Writes out.yaw/.pitch.
+ * −Z seen from above (positive = looking to the right), pitch above the horizon, roll of the
+ * horizon (positive = image rotated clockwise). Writes out.yaw/.pitch/.roll; returns out.
  */
 export function viewAngles(q, out) {
   const { x, y, z, w } = q;
@@ -54,6 +55,9 @@ export function viewAngles(q, out) {
   const fz = -(1 - 2 * (x * x + y * y));
   out.yaw = Math.atan2(fx, -fz) / DEG;
   out.pitch = Math.asin(Math.max(-1, Math.min(1, fy))) / DEG;
+  const rightY = 2 * (x * y + w * z);
+  const upY = 1 - 2 * (x * x + z * z);
+  out.roll = Math.atan2(rightY, upY) / DEG;
   return out;
 }
 
@@ -62,7 +66,7 @@ export function viewAngles(q, out) {
  * the device, out of the back) for a core quaternion [w, x, y, z]; NaN when looking straight down/up.
  */
 export function deviceHeading(coreQ) {
-  const [w, x, y, z] = coreQ;
+  const w = coreQ[0], x = coreQ[1], y = coreQ[2], z = coreQ[3];
   // back = q · (0, 0, −1) in the z-up world
   const bx = -2 * (x * z + w * y);
   const by = -2 * (y * z - w * x);

@@ -1,0 +1,125 @@
+// Browser-test harness: builds the app once, serves dist/ (plus test-only folders) on localhost,
+// launches Debian's Chromium with playwright-core (PLATFORM.md §6.1).
+
+import { createServer } from "node:http";
+import { spawnSync } from "node:child_process";
+import { existsSync, mkdtempSync, readFileSync, statSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { dirname, extname, join, normalize, sep } from "node:path";
+import { fileURLToPath } from "node:url";
+
+export const ROOT = join(dirname(fileURLToPath(import.meta.url)), "../..");
+export const DIST = join(ROOT, "dist");
+export const REAL_PANORAMAS = join(ROOT, "../shared/panoramas-real");
+export const CHROMIUM = "/usr/bin/chromium";
+export const ARGS = [
+  "--headless",
+  "--no-sandbox",
+  "--disable-gpu",
+  "--disable-quic",
+  "--no-first-run",
+  "--disable-background-networking",
+  "--disable-component-update",
+  "--disable-sync",
+];
+
+/** Reason to skip the browser tests, or null. */
+export function skipReason() {
+  if (!existsSync(CHROMIUM)) return `${CHROMIUM} is missing: apt-get install -y chromium (CI installs it)`;
+  return null;
+}
+
+let built = false;
+/** Builds dist/ unless PANOWALK_SKIP_BUILD=1 (npm test builds it before node --test). */
+export function buildOnce() {
+  if (built || process.env.PANOWALK_SKIP_BUILD === "1") return;
+  const r = spawnSync("npx", ["vite", "build", "--logLevel", "warn"], { cwd: ROOT, stdio: "inherit" });
+  if (r.status !== 0) throw new Error("vite build failed");
+  built = true;
+}
+
+const TYPES = {
+  ".html": "text/html; charset=utf-8",
+  ".js": "text/javascript",
+  ".css": "text/css",
+  ".json": "application/json",
+  ".jsonl": "application/jsonl",
+  ".webmanifest": "application/manifest+json",
+  ".wasm": "application/wasm",
+  ".png": "image/png",
+  ".jpg": "image/jpeg",
+  ".svg": "image/svg+xml",
+};
+
+/**
+ * Serves `mounts` ({ "/prefix/": dir }, longest prefix wins; "/" = dist) and `files`
+ * ({ "/path": string|Buffer }). Resolves { url, close, requests }.
+ */
+export async function serve({ mounts = {}, files = {} } = {}) {
+  const all = { "/": DIST, ...mounts };
+  const prefixes = Object.keys(all).sort((a, b) => b.length - a.length);
+  const requests = [];
+  const server = createServer((req, res) => {
+    const path = decodeURIComponent(new URL(req.url, "http://x").pathname);
+    requests.push(path);
+    if (files[path] !== undefined) {
+      res.writeHead(200, { "Content-Type": TYPES[extname(path)] ?? "application/octet-stream", "Cache-Control": "no-store" });
+      return res.end(files[path]);
+    }
+    const prefix = prefixes.find((p) => path.startsWith(p));
+    const base = all[prefix];
+    let file = normalize(join(base, path.slice(prefix.length)));
+    if (!file.startsWith(base + sep) && file !== base) return res.writeHead(403).end();
+    if (existsSync(file) && statSync(file).isDirectory()) file = join(file, "index.html");
+    if (!existsSync(file)) return res.writeHead(404, { "Content-Type": "text/plain" }).end("not found");
+    res.writeHead(200, { "Content-Type": TYPES[extname(file)] ?? "application/octet-stream", "Cache-Control": "no-cache" });
+    res.end(readFileSync(file));
+  });
+  await new Promise((ok) => server.listen(0, "127.0.0.1", ok));
+  const url = `http://localhost:${server.address().port}`;
+  return { url, requests, close: () => new Promise((ok) => server.close(ok)) };
+}
+
+/** A persistent Chromium context in a fresh profile (service workers and offline work there). */
+export async function launch(options = {}) {
+  const { chromium } = await import("playwright-core");
+  const profile = mkdtempSync(join(tmpdir(), "panowalk-chromium-"));
+  return chromium.launchPersistentContext(profile, {
+    executablePath: CHROMIUM,
+    headless: true,
+    args: ARGS,
+    viewport: { width: 800, height: 600 },
+    ...options,
+  });
+}
+
+/** Waits until pred(window.panowalk.state(), arg) is true; resolves the state. */
+export async function waitState(page, pred, arg = null, timeout = 15000) {
+  // A source string evaluated by DevTools: the app's CSP forbids eval inside the page itself.
+  const expr = `(() => { const s = window.panowalk?.state?.(); return !!s && (${pred.toString()})(s, ${JSON.stringify(arg)}); })()`;
+  await page.waitForFunction(expr, null, { timeout, polling: 50 });
+  return page.evaluate(() => window.panowalk.state());
+}
+
+/** Mean and spread of a PNG screenshot's pixels (decoded in the page, no image library here). */
+export async function imageStats(page, png) {
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = new OffscreenCanvas(img.width, img.height);
+    const g = c.getContext("2d");
+    g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, img.width, img.height).data;
+    let n = 0, sum = [0, 0, 0], sq = 0;
+    for (let i = 0; i < d.length; i += 16) {
+      sum[0] += d[i]; sum[1] += d[i + 1]; sum[2] += d[i + 2];
+      const l = (d[i] + d[i + 1] + d[i + 2]) / 3;
+      sq += l * l;
+      n++;
+    }
+    const mean = sum.map((v) => v / n);
+    const l = (mean[0] + mean[1] + mean[2]) / 3;
+    return { mean, luma: l, std: Math.sqrt(Math.max(0, sq / n - l * l)) };
+  }, png.toString("base64"));
+}

@@ -1,0 +1,42 @@
+// "Hold still" calibration: starts the core's static/seed estimators for a few seconds, shows a
+// progress bar, then the bias found. Optional: the app works without it.
+
+const SECONDS = 4;
+const R2D = 180 / Math.PI;
+
+export class CalibrationPanel {
+  constructor(el, { start, progress, bias }) {
+    this.el = el;
+    this.start = start;
+    this.progress = progress;
+    this.bias = bias;
+    this.bar = el.querySelector("progress");
+    this.text = el.querySelector(".calib-text");
+    this.active = false;
+    el.querySelector(".calib-close").addEventListener("click", () => this.close());
+  }
+
+  open() {
+    this.start(SECONDS);
+    this.active = true;
+    this.el.hidden = false;
+    this.bar.value = 0;
+    this.text.textContent = `Hold the phone still for ${SECONDS} s…`;
+  }
+
+  close() {
+    this.active = false;
+    this.el.hidden = true;
+  }
+
+  update() {
+    if (!this.active) return;
+    const p = this.progress();
+    this.bar.value = p;
+    if (p >= 1) {
+      this.active = false;
+      const b = this.bias();
+      this.text.textContent = `Done. Gyro bias found: ${b.map((v) => (v * R2D).toFixed(3)).join(", ")} °/s (x, y, z).`;
+    }
+  }
+}
