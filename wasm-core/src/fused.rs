@@ -1,22 +1,26 @@
-//! The `fused` estimator: an error-state Kalman filter on attitude and gyro bias.
+//! The `fused` estimator: an error-state Kalman filter on attitude, gyro bias and the slowly
+//! varying error of the tilt measurement.
 //!
-//! Error state δx = [δθ (world frame, rad), δb (rad/s)], q_true = Exp(δθ)·q_est.
+//! State x = [δθ (world frame, rad), δb (rad/s), e (tilt measurement error, 2-D)],
+//! q_true = Exp(δθ)·q_est, b_true = b_est + δb.
 //! - Prediction after each RK4 step: δθ grows by −R·δb·h, so bias and attitude errors correlate;
 //!   as the phone tilts, each bias component becomes visible to the tilt correction in turn (this
 //!   is how a bias about the vertical becomes observable).
 //! - Tilt correction: accelerometer readings rotated into the world frame and low-passed there (VQF's
-//!   idea), so walking accelerations average out; gated by a χ² test, with recovery after a long
-//!   rejection.
+//!   idea), so walking accelerations average out. What is left (sustained accelerations, turns,
+//!   accelerometer bias) varies slowly; it is modelled as a Gauss–Markov state `e`, so it is not
+//!   mistaken for gyro bias, which makes the tilt error grow without bound. χ²-gated.
 //! - At rest: the low-passed raw gyro measures the bias directly.
 //! - Heading aid (optional): the platform's absolute orientation as a slow, gated reference for the
-//!   heading about world z; its own heading offset is anchored at the first reading.
+//!   heading about world z; its heading offset is anchored at the first reading.
 
 use crate::rest::low_pass;
 use nalgebra::{SMatrix, SVector, UnitQuaternion, Vector2, Vector3};
 use std::f64::consts::PI;
 
-type M6 = SMatrix<f64, 6, 6>;
-type V6 = SVector<f64, 6>;
+const N: usize = 8;
+type Mn = SMatrix<f64, N, N>;
+type Vn = SVector<f64, N>;
 
 const G: f64 = 9.81;
 
@@ -29,15 +33,24 @@ pub struct FusedParams {
     pub gyro_scale_noise: f64,
     /// Bias random walk, rad/s/√s.
     pub bias_walk: f64,
-    /// Prior standard deviation of the bias, rad/s (≈ 3 deg/s: raw phone gyros reach 6).
+    /// Prior standard deviation of the bias, rad/s: small, as for the calibrated gyros browsers
+    /// deliver; once a large bias is detected it becomes `large_bias_init` (raw gyros reach 6 deg/s).
     pub bias_init: f64,
+    pub large_bias_init: f64,
     /// Largest bias magnitude accepted, rad/s.
     pub bias_max: f64,
     /// Time constant of the world-frame accelerometer low-pass, s.
     pub accel_tau_s: f64,
-    /// Tilt measurement noise in motion and at rest, rad.
+    /// White tilt measurement noise in motion and at rest, rad.
     pub tilt_noise: f64,
     pub tilt_noise_rest: f64,
+    /// Extra white tilt noise per unit of disturbance (| |a| − g | / g), rad.
+    pub tilt_disturbance_gain: f64,
+    /// Time constant of the disturbance low-pass, s.
+    pub disturbance_tau_s: f64,
+    /// Slow tilt measurement error: standard deviation, rad, and correlation time, s.
+    pub tilt_error_sigma: f64,
+    pub tilt_error_tau_s: f64,
     /// Tilt updates are rejected beyond this Mahalanobis distance² (χ², 2 dof).
     pub tilt_gate: f64,
     /// After this long without an accepted tilt update, the tilt uncertainty is inflated, s.
@@ -46,8 +59,20 @@ pub struct FusedParams {
     pub rest_bias_noise: f64,
     /// Use the platform's absolute orientation as a heading reference.
     pub heading_aid: bool,
-    /// Heading reference noise, rad, and the least time between two heading updates, s.
+    /// Seconds after initialisation before tilt corrections are watched.
+    pub settle_s: f64,
+    /// Time constant of the watched tilt-correction rate, s.
+    pub correction_tau_s: f64,
+    /// A steady tilt-correction or heading-innovation rate above this means a large bias, rad/s.
+    pub large_bias_rate: f64,
+    /// A steady heading-innovation rate above this means a large vertical bias, rad/s, watched
+    /// with this time constant, s (higher than for tilt: indoor compasses swing).
+    pub heading_watch_rate: f64,
+    pub heading_watch_tau_s: f64,
+    /// Heading reference noise once a large bias is known, and before, rad; the least time between
+    /// two heading updates, s.
     pub heading_noise: f64,
+    pub heading_noise_calibrated: f64,
     pub heading_interval_s: f64,
     /// Heading innovations beyond this many σ are rejected; after `heading_reanchor_s` of rejection
     /// the reference's offset is anchored again.
@@ -61,16 +86,27 @@ impl Default for FusedParams {
             gyro_noise: 0.003,
             gyro_scale_noise: 0.01,
             bias_walk: 3e-4,
-            bias_init: 0.05,
+            bias_init: 0.15f64.to_radians(),
+            large_bias_init: 3f64.to_radians(),
             bias_max: 0.6,
-            accel_tau_s: 2.0,
-            tilt_noise: 0.03,
-            tilt_noise_rest: 0.01,
+            accel_tau_s: 1.0,
+            tilt_noise: 0.05,
+            tilt_noise_rest: 0.02,
+            tilt_disturbance_gain: 3.0,
+            disturbance_tau_s: 0.5,
+            tilt_error_sigma: 0.015,
+            tilt_error_tau_s: 20.0,
             tilt_gate: 16.0,
             tilt_recover_s: 5.0,
             rest_bias_noise: 0.002,
             heading_aid: true,
-            heading_noise: 0.35,
+            settle_s: 5.0,
+            correction_tau_s: 5.0,
+            large_bias_rate: 0.7f64.to_radians(),
+            heading_watch_rate: 1000f64.to_radians(),
+            heading_watch_tau_s: 20.0,
+            heading_noise: 0.5,
+            heading_noise_calibrated: 20.0,
             heading_interval_s: 0.5,
             heading_gate_sigma: 3.0,
             heading_reanchor_s: 30.0,
@@ -81,28 +117,44 @@ impl Default for FusedParams {
 #[derive(Clone, Debug)]
 pub struct FusedFilter {
     params: FusedParams,
-    p: M6,
+    p: Mn,
     bias: Vector3<f64>,
+    /// Estimated slow error of the tilt measurement (world x/y components of u).
+    tilt_error: Vector2<f64>,
     accel_world_lp: Option<Vector3<f64>>,
     accel_trusted: bool,
+    /// Low-passed | |a| − g |, m/s²: how much the accelerometer is disturbed by motion.
+    disturbance: f64,
     tilt_rejected_s: f64,
     heading_offset: Option<f64>,
     heading_rejected_s: f64,
     since_heading_s: f64,
+    since_init_s: f64,
+    correction_rate: Vector2<f64>,
+    last_heading_innovation: Option<f64>,
+    heading_rate: f64,
+    large_bias: bool,
 }
 
 impl FusedFilter {
     pub fn new(params: FusedParams) -> Self {
         let mut f = FusedFilter {
             params,
-            p: M6::zeros(),
+            p: Mn::zeros(),
             bias: Vector3::zeros(),
+            tilt_error: Vector2::zeros(),
             accel_world_lp: None,
             accel_trusted: false,
+            disturbance: 0.0,
             tilt_rejected_s: 0.0,
             heading_offset: None,
             heading_rejected_s: 0.0,
             since_heading_s: f64::INFINITY,
+            since_init_s: 0.0,
+            correction_rate: Vector2::zeros(),
+            last_heading_innovation: None,
+            heading_rate: 0.0,
+            large_bias: false,
         };
         f.reset_covariance();
         f
@@ -111,7 +163,8 @@ impl FusedFilter {
     fn reset_covariance(&mut self) {
         let tilt = 0.2f64.powi(2);
         let b = self.params.bias_init.powi(2);
-        self.p = M6::from_diagonal(&V6::new(tilt, tilt, 1e-6, b, b, b));
+        let e = self.params.tilt_error_sigma.powi(2);
+        self.p = Mn::from_diagonal(&Vn::from_column_slice(&[tilt, tilt, 1e-6, b, b, b, e, e]));
     }
 
     /// A new attitude (re-initialised from the accelerometer): forget attitude errors, keep the bias.
@@ -120,7 +173,10 @@ impl FusedFilter {
         self.reset_covariance();
         self.p.fixed_view_mut::<3, 3>(3, 3).copy_from(&bias_p);
         self.accel_world_lp = None;
+        self.tilt_error = Vector2::zeros();
         self.heading_offset = None;
+        self.since_init_s = 0.0;
+        self.correction_rate = Vector2::zeros();
     }
 
     pub fn bias(&self) -> Vector3<f64> {
@@ -140,21 +196,30 @@ impl FusedFilter {
     /// Covariance propagation after an RK4 step of `h` s ending at `q`, at rate magnitude `rate`.
     pub fn predict(&mut self, q: &UnitQuaternion<f64>, h: f64, rate: f64) {
         let p = &self.params;
-        let mut f = M6::identity();
+        let mut f = Mn::identity();
         f.fixed_view_mut::<3, 3>(0, 3).copy_from(&(q.to_rotation_matrix().matrix() * -h));
-        let rate_var = p.gyro_noise.powi(2) + (p.gyro_scale_noise * rate).powi(2);
-        let q_diag = V6::new(rate_var, rate_var, rate_var, p.bias_walk.powi(2), p.bias_walk.powi(2), p.bias_walk.powi(2)) * h;
-        self.p = f * self.p * f.transpose() + M6::from_diagonal(&q_diag);
+        let phi = (-h / p.tilt_error_tau_s).exp();
+        f[(6, 6)] = phi;
+        f[(7, 7)] = phi;
+        let rate_var = (p.gyro_noise.powi(2) + (p.gyro_scale_noise * rate).powi(2)) * h;
+        let walk = p.bias_walk.powi(2) * h;
+        let e = p.tilt_error_sigma.powi(2) * (1.0 - phi * phi);
+        let q_diag = Vn::from_column_slice(&[rate_var, rate_var, rate_var, walk, walk, walk, e, e]);
+        self.p = f * self.p * f.transpose() + Mn::from_diagonal(&q_diag);
+        self.tilt_error *= phi;
         self.since_heading_s += h;
     }
 
     /// Feeds one accelerometer reading (device frame) seen at attitude `q`, `dt` s after the last.
     pub fn feed_accel(&mut self, q: &UnitQuaternion<f64>, accel: &Vector3<f64>, dt: f64) {
         let world = q * accel;
+        let k = 1.0 - (-dt.clamp(0.0, 1.0) / self.params.disturbance_tau_s).exp();
+        self.disturbance += ((accel.norm() - G).abs() - self.disturbance) * k;
         low_pass(&mut self.accel_world_lp, &world, dt, self.params.accel_tau_s);
     }
 
-    /// Tilt correction from the low-passed world-frame accelerometer.
+    /// Tilt correction from the low-passed world-frame accelerometer; its white noise grows with
+    /// the recent disturbance.
     pub fn correct_tilt(&mut self, q: &mut UnitQuaternion<f64>, h: f64, rest: bool) {
         let Some(a) = self.accel_world_lp else { return };
         let n = a.norm();
@@ -163,23 +228,62 @@ impl FusedFilter {
             return;
         }
         let u = a / n;
-        // u ≈ e_z + e_z × δθ = (−δθy, δθx, 0).
-        let r = Vector2::new(u.x, u.y);
-        let mut hm = SMatrix::<f64, 2, 6>::zeros();
+        // u ≈ e_z + e_z × δθ + e = (−δθy + e_x, δθx + e_y, 0).
+        let r = Vector2::new(u.x, u.y) - self.tilt_error;
+        let mut hm = SMatrix::<f64, 2, N>::zeros();
         hm[(0, 1)] = -1.0;
         hm[(1, 0)] = 1.0;
-        let sigma = if rest { self.params.tilt_noise_rest } else { self.params.tilt_noise };
-        let rm = SMatrix::<f64, 2, 2>::identity() * sigma * sigma;
-        let s = hm * self.p * hm.transpose() + rm;
-        let Some(s_inv) = s.try_inverse() else { return };
-        if (r.transpose() * s_inv * r)[0] > self.params.tilt_gate {
+        hm[(0, 6)] = 1.0;
+        hm[(1, 7)] = 1.0;
+        let p = &self.params;
+        let base = if rest { p.tilt_noise_rest } else { p.tilt_noise };
+        let var = base * base + (p.tilt_disturbance_gain * self.disturbance / G).powi(2);
+        let rm = SMatrix::<f64, 2, 2>::identity() * var;
+        // Tilt never corrects the heading through correlations, and teaches the bias only once the
+        // bias is known to be large (see `watch_corrections`): measured on real phones, either one
+        // otherwise turns the accelerometer's slow errors into heading drift.
+        let learn = self.large_bias || rest;
+        let mask = [true, true, false, learn, learn, learn, true, true];
+        let before = *q;
+        if self.update(q, r, hm, rm, p.tilt_gate, mask) {
+            self.watch_corrections(&before, q, h);
+            self.accel_trusted = true;
+            self.tilt_rejected_s = 0.0;
+        } else {
             self.reject_tilt(h);
+        }
+    }
+
+    /// A bias of several deg/s shows as a steady tilt correction of that rate; the accelerometer's
+    /// own slow errors stay well below it. Past `large_bias_rate` for a while, learn the bias from tilt.
+    fn watch_corrections(&mut self, before: &UnitQuaternion<f64>, after: &UnitQuaternion<f64>, h: f64) {
+        self.since_init_s += h;
+        if self.large_bias || self.since_init_s < self.params.settle_s || h <= 0.0 {
             return;
         }
-        self.accel_trusted = true;
-        self.tilt_rejected_s = 0.0;
-        let k = self.p * hm.transpose() * s_inv;
-        self.apply(q, k * r, &(M6::identity() - k * hm));
+        let c = (after * before.inverse()).scaled_axis() / h;
+        let k = 1.0 - (-h / self.params.correction_tau_s).exp();
+        self.correction_rate += (Vector2::new(c.x, c.y) - self.correction_rate) * k;
+        if self.correction_rate.norm() > self.params.large_bias_rate {
+            self.enter_large_bias();
+        }
+    }
+
+    /// From now on the bias may be large: open its uncertainty and let tilt teach it.
+    fn enter_large_bias(&mut self) {
+        if self.large_bias {
+            return;
+        }
+        self.large_bias = true;
+        let extra = self.params.large_bias_init.powi(2) - self.params.bias_init.powi(2);
+        for i in 3..6 {
+            self.p[(i, i)] += extra.max(0.0);
+        }
+    }
+
+    /// True once the gyro is known to have a large bias (raw, uncalibrated gyros).
+    pub fn large_bias(&self) -> bool {
+        self.large_bias
     }
 
     fn reject_tilt(&mut self, h: f64) {
@@ -196,12 +300,10 @@ impl FusedFilter {
     /// At rest the low-passed raw gyro is the bias.
     pub fn correct_rest_bias(&mut self, q: &mut UnitQuaternion<f64>, gyro_mean: &Vector3<f64>) {
         let r = gyro_mean - self.bias;
-        let mut hm = SMatrix::<f64, 3, 6>::zeros();
+        let mut hm = SMatrix::<f64, 3, N>::zeros();
         hm.fixed_view_mut::<3, 3>(0, 3).fill_with_identity();
-        let s = hm * self.p * hm.transpose() + SMatrix::<f64, 3, 3>::identity() * self.params.rest_bias_noise.powi(2);
-        let Some(s_inv) = s.try_inverse() else { return };
-        let k = self.p * hm.transpose() * s_inv;
-        self.apply(q, k * r, &(M6::identity() - k * hm));
+        let rm = SMatrix::<f64, 3, 3>::identity() * self.params.rest_bias_noise.powi(2);
+        self.update(q, r, hm, rm, f64::INFINITY, [true; N]);
     }
 
     /// Heading correction from the platform's absolute orientation (device → its own z-up world).
@@ -215,23 +317,37 @@ impl FusedFilter {
         let yaw = 2.0 * d.k.atan2(d.w);
         let Some(offset) = self.heading_offset else {
             self.heading_offset = Some(yaw);
+            self.last_heading_innovation = None;
             return;
         };
         let r = wrap(yaw - offset);
-        let s = self.p[(2, 2)] + self.params.heading_noise.powi(2);
+        // A heading that runs away from the reference at a steady rate is a large vertical bias.
+        if let Some(prev) = self.last_heading_innovation {
+            let k = 1.0 - (-interval / self.params.heading_watch_tau_s).exp();
+            self.heading_rate += (wrap(r - prev) / interval - self.heading_rate) * k;
+            if self.since_init_s > self.params.settle_s && self.heading_rate.abs() > self.params.heading_watch_rate {
+                self.enter_large_bias();
+            }
+        }
+        self.last_heading_innovation = Some(r);
+        // With a calibrated gyro, two minutes of gyro heading beat an indoor compass: the reference
+        // then only bounds long-term drift. With a large bias it is the bias's best witness.
+        let noise = if self.large_bias { self.params.heading_noise } else { self.params.heading_noise_calibrated };
+        let s = self.p[(2, 2)] + noise.powi(2);
         if r * r > self.params.heading_gate_sigma.powi(2) * s {
             self.heading_rejected_s += interval;
             if self.heading_rejected_s > self.params.heading_reanchor_s {
                 self.heading_offset = Some(yaw);
                 self.heading_rejected_s = 0.0;
+                self.last_heading_innovation = None;
             }
             return;
         }
         self.heading_rejected_s = 0.0;
-        let k: V6 = self.p.column(2) / s;
-        let mut hm = SMatrix::<f64, 1, 6>::zeros();
+        let mut hm = SMatrix::<f64, 1, N>::zeros();
         hm[(0, 2)] = 1.0;
-        self.apply(q, k * r, &(M6::identity() - k * hm));
+        let rm = SMatrix::<f64, 1, 1>::new(noise.powi(2));
+        self.update(q, SVector::<f64, 1>::new(r), hm, rm, f64::INFINITY, [true; N]);
     }
 
     /// After a gap of `seconds` without samples: the attitude may be anything the user did meanwhile.
@@ -246,15 +362,36 @@ impl FusedFilter {
         self.accel_world_lp = None;
     }
 
-    /// Applies an error-state correction `dx` with covariance factor `i_kh` (= I − K·H).
-    fn apply(&mut self, q: &mut UnitQuaternion<f64>, dx: V6, i_kh: &M6) {
+    /// Kalman update with residual `r`, model `hm` and noise `rm`; rejected (false) when the
+    /// Mahalanobis distance² exceeds `gate`. The error state is injected into q, the bias and the
+    /// tilt error; Joseph form keeps P symmetric and positive.
+    fn update<const D: usize>(
+        &mut self,
+        q: &mut UnitQuaternion<f64>,
+        r: SVector<f64, D>,
+        hm: SMatrix<f64, D, N>,
+        rm: SMatrix<f64, D, D>,
+        gate: f64,
+        mask: [bool; N],
+    ) -> bool {
+        let s = hm * self.p * hm.transpose() + rm;
+        let Some(s_inv) = s.try_inverse() else { return false };
+        if !((r.transpose() * s_inv * r)[0] <= gate) {
+            return false;
+        }
+        let mut k = self.p * hm.transpose() * s_inv;
+        for (i, keep) in mask.iter().enumerate() {
+            if !keep {
+                k.row_mut(i).fill(0.0);
+            }
+        }
+        let dx = k * r;
         if !dx.iter().all(|v| v.is_finite()) {
-            return;
+            return false;
         }
         let dtheta: Vector3<f64> = dx.fixed_rows::<3>(0).into();
-        let db: Vector3<f64> = dx.fixed_rows::<3>(3).into();
         if dtheta.norm() > PI {
-            return;
+            return false;
         }
         let rot = UnitQuaternion::from_scaled_axis(dtheta);
         *q = rot * *q;
@@ -262,16 +399,19 @@ impl FusedFilter {
         if let Some(a) = &mut self.accel_world_lp {
             *a = rot * *a;
         }
-        let b = self.bias + db;
+        let b = self.bias + Vector3::from(dx.fixed_rows::<3>(3));
         let max = self.params.bias_max;
         self.bias = if b.norm() > max { b * (max / b.norm()) } else { b };
-        let p = i_kh * self.p;
+        self.tilt_error += Vector2::from(dx.fixed_rows::<2>(6));
+        let ikh = Mn::identity() - k * hm;
+        let p = ikh * self.p * ikh.transpose() + k * rm * k.transpose();
         let p = (p + p.transpose()) * 0.5;
-        if p.iter().all(|v| v.is_finite()) && (0..6).all(|i| p[(i, i)] > 0.0) {
+        if p.iter().all(|v| v.is_finite()) && (0..N).all(|i| p[(i, i)] > 0.0) {
             self.p = p;
         } else {
             self.reset_covariance();
         }
+        true
     }
 }
 
