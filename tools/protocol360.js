@@ -1,0 +1,86 @@
+// The study's 360° test: for each turn of a seed-360 log (header simulation.turns), the rotation
+// the estimator measured, from its attitude just before and just after the turn, and its error vs
+// the true turn. `panowalk report` and tests/seed360.test.js use it.
+
+import { Quaternion, Vector3 } from "three";
+
+const DEG = 180 / Math.PI;
+const AXES = { x: new Vector3(1, 0, 0), y: new Vector3(0, 1, 0), z: new Vector3(0, 0, 1) };
+
+const quat = (a, o = 0) => new Quaternion(a[o + 1], a[o + 2], a[o + 3], a[o]);
+
+/** Index of the last time ≤ t (−1 if none) in a sorted array. */
+function lastAtOrBefore(times, t) {
+  let lo = 0;
+  let hi = times.length - 1;
+  let best = -1;
+  while (lo <= hi) {
+    const mid = (lo + hi) >> 1;
+    if (times[mid] <= t) {
+      best = mid;
+      lo = mid + 1;
+    } else hi = mid - 1;
+  }
+  return best;
+}
+
+/**
+ * Error rotation of a turn: e = d_true⁻¹ · d_est, with d = q(before)⁻¹ · q(after) in the device
+ * frame (d_true = identity for an exact 360° turn). Returns {angle_deg (≥ 0, the whole error),
+ * signed_deg (its component about the turn axis, + = turned too far counter-clockwise)}.
+ */
+export function turnError(qEstBefore, qEstAfter, axis, qTrueBefore = null, qTrueAfter = null) {
+  const dEst = qEstBefore.clone().invert().multiply(qEstAfter);
+  const e = qTrueBefore ? qTrueBefore.clone().invert().multiply(qTrueAfter).invert().multiply(dEst) : dEst;
+  if (e.w < 0) e.set(-e.x, -e.y, -e.z, -e.w);
+  const v = new Vector3(e.x, e.y, e.z);
+  const angle = 2 * Math.atan2(v.length(), e.w);
+  const along = v.dot(axis);
+  return { angle_deg: angle * DEG, signed_deg: 2 * Math.atan2(along, e.w) * DEG };
+}
+
+/**
+ * Per turn and mean 360° errors of a replay (tools/replay.js `replayLog`). `turns` defaults to the
+ * header's simulation.turns ([{rep, axis, start_s, end_s, degrees}], times from t0_s). The attitude is
+ * read `margin_s` before the start and after the end; the truth, when the log has it, removes any
+ * true residual rotation (hand tremor). Returns {margin_s, turns: [{rep, axis, degrees, measured_deg,
+ * error_deg, signed_deg}], mean: {x, y, …: {error_deg, signed_deg, abs_signed_deg, n}}}.
+ */
+export function protocol360(replay, { turns, t0_s, margin_s = 0.5 } = {}) {
+  const sim = replay.header?.simulation ?? {};
+  turns = turns ?? sim.turns;
+  t0_s = t0_s ?? sim.t0_s ?? 0;
+  if (!Array.isArray(turns) || turns.length === 0) throw new Error("no turns: pass them or replay a seed-360 log");
+  const { times, estimates, stride, truth } = replay;
+  const truthTimes = truth.map((r) => r.t);
+  const rows = [];
+  for (const turn of turns) {
+    const tb = t0_s + turn.start_s - margin_s;
+    const ta = t0_s + turn.end_s + margin_s;
+    const ib = lastAtOrBefore(times, tb);
+    const ia = lastAtOrBefore(times, ta);
+    if (ib < 0 || ia <= ib) continue;
+    const axis = AXES[turn.axis];
+    const qb = quat(estimates, ib * stride);
+    const qa = quat(estimates, ia * stride);
+    let tqb = null;
+    let tqa = null;
+    if (truth.length) {
+      const jb = lastAtOrBefore(truthTimes, times[ib]);
+      const ja = lastAtOrBefore(truthTimes, times[ia]);
+      if (jb >= 0 && ja >= 0 && truthTimes[jb] === times[ib] && truthTimes[ja] === times[ia]) {
+        tqb = quat(truth[jb].q);
+        tqa = quat(truth[ja].q);
+      }
+    }
+    const err = turnError(qb, qa, axis, tqb, tqa);
+    rows.push({ rep: turn.rep, axis: turn.axis, degrees: turn.degrees, measured_deg: turn.degrees + err.signed_deg, ...err });
+  }
+  const mean = {};
+  for (const ax of [...new Set(rows.map((r) => r.axis))]) {
+    const mine = rows.filter((r) => r.axis === ax);
+    const avg = (f) => mine.reduce((s, r) => s + f(r), 0) / mine.length;
+    mean[ax] = { error_deg: avg((r) => r.angle_deg), signed_deg: avg((r) => r.signed_deg), abs_signed_deg: avg((r) => Math.abs(r.signed_deg)), n: mine.length };
+  }
+  return { margin_s, turns: rows, mean };
+}
