@@ -12,6 +12,7 @@ pub mod rest;
 pub mod sample;
 pub mod steps;
 mod wasm;
+mod wasm_steps;
 
 pub use crate::core::{Estimate, MotionCore, OUTPUT_STRIDE};
 pub use crate::params::{Method, Params};

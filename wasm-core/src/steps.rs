@@ -1,1 +1,654 @@
-//! Step detection from accelerationIncludingGravity (issue 4): not written yet.
+//! Step detection from accelerationIncludingGravity, and the heading of travel at each step.
+//!
+//! Works on |a| (sign- and frame-independent: hand, pocket, bag, armband alike):
+//! 1. |a| is box-averaged onto a fixed grid (`grid_hz`), so 50-400 Hz input with uneven
+//!    timestamps looks the same to the filters (the box is also the anti-alias filter).
+//! 2. A Butterworth low-pass minus a slow baseline leaves the step oscillation.
+//! 3. Peaks above an adaptive threshold, with a large enough swing from the preceding valley and
+//!    spaced by at least a fraction of the current step period, are step candidates. A candidate
+//!    becomes final once no larger peak follows within that spacing.
+//! 4. Steps are only reported inside a walking bout: `confirm_steps` regular candidates in a row
+//!    open a bout and are all reported then (with their own times); a pause of `max_interval_s`
+//!    ends it. This is what keeps turning, tilting and small shakes from counting.
+//! Events therefore arrive a little after the step (≈ 0.3 s, or until the bout is confirmed);
+//! `StepEvent::t` is the time of the step itself.
+
+use nalgebra::{UnitQuaternion, Vector3};
+use std::collections::VecDeque;
+
+/// Tuning of [`StepDetector`].
+#[derive(Clone, Copy, Debug)]
+pub struct StepParams {
+    /// Rate of the internal grid, Hz. Default 50 (the slowest input the core accepts).
+    pub grid_hz: f64,
+    /// Cut-off of the 2nd-order Butterworth low-pass on |a|, Hz. Default 3 (walking is 1-2.5 steps/s).
+    pub lowpass_hz: f64,
+    /// Time constant of the baseline (≈ g) subtracted from |a|, s. Default 1.
+    pub baseline_tau_s: f64,
+    /// Least peak height above the baseline, m/s². Default 0.5.
+    pub min_peak_m_s2: f64,
+    /// Least rise from the preceding valley to the peak, m/s². Default 1.0.
+    pub min_swing_m_s2: f64,
+    /// A peak must reach this fraction of the median of recent step peaks. Default 0.3.
+    pub rel_peak: f64,
+    /// Least time between two steps, s. Default 0.25 (240 steps/min).
+    pub min_interval_s: f64,
+    /// Inside a bout, least time between two steps as a fraction of the current period. Default 0.5.
+    pub rel_interval: f64,
+    /// Longest time between two steps of one bout, s. Default 1.5.
+    pub max_interval_s: f64,
+    /// Regular candidates needed to open a bout. Default 4.
+    pub confirm_steps: usize,
+    /// Largest ratio between the longest and shortest interval among the confirming candidates.
+    /// Default 1.7 (left and right steps may differ, e.g. in a pocket).
+    pub confirm_ratio: f64,
+    /// Largest ratio between the longest and shortest stride (two steps) among them. Default 1.3.
+    pub stride_ratio: f64,
+    /// Inside a bout, an interval between `fill_ratio` and `end_ratio` times the period is taken
+    /// as one missed (weak) step, reported half-way. 0 = off. Default 1.8.
+    pub fill_ratio: f64,
+    /// An interval of `end_ratio` times the period or more ends the bout (the next steps must
+    /// confirm a new one). Default 2.6.
+    pub end_ratio: f64,
+    /// A gap in the input longer than this restarts the detector, s. Default 0.5.
+    pub max_gap_s: f64,
+}
+
+impl Default for StepParams {
+    fn default() -> Self {
+        StepParams {
+            grid_hz: 50.0,
+            lowpass_hz: 3.0,
+            baseline_tau_s: 1.0,
+            min_peak_m_s2: 0.5,
+            min_swing_m_s2: 1.0,
+            rel_peak: 0.3,
+            min_interval_s: 0.25,
+            rel_interval: 0.5,
+            max_interval_s: 1.5,
+            confirm_steps: 4,
+            confirm_ratio: 1.7,
+            stride_ratio: 1.3,
+            fill_ratio: 1.8,
+            end_ratio: 2.6,
+            max_gap_s: 0.5,
+        }
+    }
+}
+
+/// One detected step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepEvent {
+    /// Time of the step (its acceleration peak), s on the samples' clock.
+    pub t: f64,
+    /// Steps per minute over the last few steps of the bout.
+    pub cadence_spm: f64,
+    /// Heading of travel at the step, degrees clockwise from world +Y in [0, 360); `None` when the
+    /// phone's pose gives no horizontal forward direction (see [`heading_of_travel`]).
+    pub heading_deg: Option<f64>,
+}
+
+/// Largest |a| taken as is, m/s² (phones saturate far below); larger readings are clamped.
+const MAX_ACCEL: f64 = 200.0;
+const STANDARD_GRAVITY: f64 = 9.80665;
+/// Intervals kept for the period estimate.
+const PERIOD_HISTORY: usize = 4;
+/// Peak heights kept for the adaptive threshold, and for how long, s.
+const PEAK_HISTORY: usize = 6;
+const PEAK_MEMORY_S: f64 = 8.0;
+
+/// The world heading the phone faces, in degrees clockwise from world +Y (`atan2(x, y)`, [0, 360)).
+///
+/// `q` rotates device vectors into the z-up world. The forward direction is the horizontal part of
+/// the device's −z axis (out of the back: the camera's view when the phone is held up like a viewer)
+/// plus the device's +y axis (top edge) weighted by sin²(how far −z points down), so it blends
+/// smoothly to the top edge as the phone is laid flat screen up (and to the bottom edge when it is
+/// tilted back to look at the ceiling), and stays the camera's direction when held up in landscape.
+/// `None` when that horizontal direction nearly vanishes: only in upside-down poses (e.g. the camera
+/// pointing 50° down and backwards, top edge down).
+pub fn heading_of_travel(q: &UnitQuaternion<f64>) -> Option<f64> {
+    let back = q * Vector3::new(0.0, 0.0, -1.0);
+    let top = q * Vector3::new(0.0, 1.0, 0.0);
+    // Looking down: the top edge points forward; looking up (screen down): the bottom edge does.
+    // Squared, so a small tilt in landscape (top edge sideways) barely moves the heading.
+    let w = -back.z * back.z.abs();
+    let x = back.x + w * top.x;
+    let y = back.y + w * top.y;
+    if !(x.is_finite() && y.is_finite()) || x.hypot(y) < 0.25 {
+        return None;
+    }
+    Some(x.atan2(y).to_degrees().rem_euclid(360.0))
+}
+
+/// 2nd-order Butterworth low-pass (bilinear transform), direct form II transposed.
+#[derive(Clone, Copy, Debug)]
+struct Biquad {
+    b: [f64; 3],
+    a: [f64; 2],
+    z: [f64; 2],
+}
+
+impl Biquad {
+    fn lowpass(fc: f64, fs: f64) -> Self {
+        let k = (std::f64::consts::PI * (fc / fs).clamp(1e-4, 0.49)).tan();
+        let norm = 1.0 / (1.0 + std::f64::consts::SQRT_2 * k + k * k);
+        let b0 = k * k * norm;
+        Biquad { b: [b0, 2.0 * b0, b0], a: [2.0 * (k * k - 1.0) * norm, (1.0 - std::f64::consts::SQRT_2 * k + k * k) * norm], z: [0.0; 2] }
+    }
+
+    /// State of a filter that has seen `x` forever.
+    fn settle(&mut self, x: f64) {
+        // DC gain is 1: y = x, and the two state equations of `step` give z.
+        self.z[1] = self.b[2] * x - self.a[1] * x;
+        self.z[0] = x - self.b[0] * x;
+    }
+
+    fn step(&mut self, x: f64) -> f64 {
+        let y = self.b[0] * x + self.z[0];
+        self.z[0] = self.b[1] * x - self.a[0] * y + self.z[1];
+        self.z[1] = self.b[2] * x - self.a[1] * y;
+        y
+    }
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Candidate {
+    t: f64,
+    peak: f64,
+    heading: Option<f64>,
+}
+
+/// Steps from accelerometer samples, one sample at a time. No I/O, no clock, never panics.
+#[derive(Clone, Debug)]
+pub struct StepDetector {
+    params: StepParams,
+    h: f64,
+    // Resampling onto the grid.
+    last: Option<(f64, f64)>,
+    bin_start: f64,
+    bin_area: f64,
+    // Filters.
+    lp: Biquad,
+    baseline: f64,
+    started: bool,
+    prev: [f64; 2],
+    prev_t: f64,
+    valley: f64,
+    // Candidates and bouts.
+    candidate: Option<Candidate>,
+    pending: Vec<Candidate>,
+    in_bout: bool,
+    last_step_t: f64,
+    intervals: VecDeque<f64>,
+    /// (time, height) of recent candidate peaks.
+    peaks: VecDeque<(f64, f64)>,
+    heading: Option<f64>,
+    events: VecDeque<StepEvent>,
+    count: u64,
+}
+
+impl StepDetector {
+    pub fn new(params: StepParams) -> Self {
+        let mut p = params;
+        if !(p.grid_hz.is_finite() && p.grid_hz >= 10.0 && p.grid_hz <= 1000.0) {
+            p.grid_hz = StepParams::default().grid_hz;
+        }
+        p.confirm_steps = p.confirm_steps.max(1);
+        let h = 1.0 / p.grid_hz;
+        StepDetector {
+            params: p,
+            h,
+            last: None,
+            bin_start: 0.0,
+            bin_area: 0.0,
+            lp: Biquad::lowpass(p.lowpass_hz, p.grid_hz),
+            baseline: 0.0,
+            started: false,
+            prev: [0.0; 2],
+            prev_t: 0.0,
+            valley: f64::INFINITY,
+            candidate: None,
+            pending: Vec::new(),
+            in_bout: false,
+            last_step_t: f64::NEG_INFINITY,
+            intervals: VecDeque::new(),
+            peaks: VecDeque::new(),
+            heading: None,
+            events: VecDeque::new(),
+            count: 0,
+        }
+    }
+
+    pub fn params(&self) -> &StepParams {
+        &self.params
+    }
+
+    /// Steps reported so far.
+    pub fn count(&self) -> u64 {
+        self.count
+    }
+
+    /// Inside a confirmed walking bout.
+    pub fn walking(&self) -> bool {
+        self.in_bout
+    }
+
+    /// Current cadence, steps/min, while walking.
+    pub fn cadence_spm(&self) -> Option<f64> {
+        self.in_bout.then(|| 60.0 / self.period())
+    }
+
+    /// Feeds one sample: time `t` (s), accelerationIncludingGravity in device axes (any sign
+    /// convention) or `None`, and the current attitude `q` (device → z-up world) for the heading.
+    /// Returns the oldest step not yet returned; drain the rest with [`StepDetector::next_event`].
+    pub fn update(&mut self, t: f64, accel: Option<&Vector3<f64>>, q: &UnitQuaternion<f64>) -> Option<StepEvent> {
+        if let Some(a) = accel {
+            if t.is_finite() && a.iter().all(|c| c.is_finite()) {
+                self.heading = heading_of_travel(q);
+                self.feed(t, a.norm().min(MAX_ACCEL));
+            }
+        }
+        self.events.pop_front()
+    }
+
+    /// The next step not yet returned by `update`.
+    pub fn next_event(&mut self) -> Option<StepEvent> {
+        self.events.pop_front()
+    }
+
+    /// Forgets the signal (after a gap or on request); the count stays.
+    pub fn reset(&mut self) {
+        let count = self.count;
+        let events = std::mem::take(&mut self.events);
+        *self = StepDetector::new(self.params);
+        self.count = count;
+        self.events = events;
+    }
+
+    fn feed(&mut self, t: f64, m: f64) {
+        let Some((t0, m0)) = self.last else {
+            self.last = Some((t, m));
+            self.bin_start = t;
+            self.bin_area = 0.0;
+            return;
+        };
+        if t <= t0 && t0 - t <= self.params.max_gap_s {
+            return; // repeated or slightly backwards time: nothing to integrate
+        }
+        // A gap, or a clock that jumped back (or a garbage time far ahead): start again.
+        if (t - t0).abs() > self.params.max_gap_s {
+            self.reset();
+            self.last = Some((t, m));
+            self.bin_start = t;
+            return;
+        }
+        // Trapezoids of the linear interpolation between samples, cut at bin edges.
+        let (mut ta, mut ma) = (t0, m0);
+        loop {
+            let edge = self.bin_start + self.h;
+            if t < edge {
+                self.bin_area += 0.5 * (ma + m) * (t - ta);
+                break;
+            }
+            let me = m0 + (m - m0) * (edge - t0) / (t - t0);
+            self.bin_area += 0.5 * (ma + me) * (edge - ta);
+            let value = self.bin_area / self.h;
+            self.bin_area = 0.0;
+            self.bin_start = edge;
+            self.on_grid(edge - 0.5 * self.h, value);
+            ta = edge;
+            ma = me;
+        }
+        self.last = Some((t, m));
+    }
+
+    /// One grid value `m` (mean |a| over the bin centred on `t`).
+    fn on_grid(&mut self, t: f64, m: f64) {
+        if !self.started {
+            // Start from the first reading unless it is implausible for a phone at rest (a spike).
+            let m0 = if (5.0..15.0).contains(&m) { m } else { STANDARD_GRAVITY };
+            self.started = true;
+            self.lp.settle(m0);
+            self.baseline = m0;
+            self.prev = [0.0; 2];
+        }
+        let alpha = 1.0 - (-self.h / self.params.baseline_tau_s.max(self.h)).exp();
+        self.baseline += (m - self.baseline) * alpha;
+        let y = self.lp.step(m) - self.baseline;
+        let [y2, y1] = self.prev;
+        if y1 > y2 && y1 >= y {
+            self.on_peak(t - self.h, y1);
+        }
+        self.valley = self.valley.min(y1);
+        self.prev = [y1, y];
+        self.prev_t = t;
+        // A candidate is final once nothing larger can replace it.
+        if let Some(c) = self.candidate {
+            if t - c.t > self.spacing() {
+                self.candidate = None;
+                self.on_candidate(c);
+            }
+        }
+        if self.in_bout && t - self.last_step_t > self.params.max_interval_s && self.candidate.is_none() {
+            self.in_bout = false;
+            self.intervals.clear();
+        }
+    }
+
+    fn on_peak(&mut self, t: f64, y: f64) {
+        let p = &self.params;
+        let swing = y - self.valley;
+        // Only recent peaks count, and a median of at least three: one spike cannot hold the
+        // threshold up.
+        while self.peaks.front().is_some_and(|&(tp, _)| t - tp > PEAK_MEMORY_S) {
+            self.peaks.pop_front();
+        }
+        let heights: VecDeque<f64> = self.peaks.iter().map(|&(_, y)| y).collect();
+        let typical = if heights.len() >= 3 { median(&heights).unwrap_or(0.0) } else { 0.0 };
+        let threshold = p.min_peak_m_s2.max(p.rel_peak * typical);
+        if y < threshold || swing < p.min_swing_m_s2 {
+            return;
+        }
+        self.valley = y;
+        let new = Candidate { t, peak: y, heading: self.heading };
+        match self.candidate {
+            Some(c) if t - c.t <= self.spacing() => {
+                if y > c.peak {
+                    self.candidate = Some(new);
+                }
+            }
+            Some(c) => {
+                self.on_candidate(c);
+                self.candidate = Some(new);
+            }
+            None => self.candidate = Some(new),
+        }
+    }
+
+    /// Least time between two steps now, s.
+    fn spacing(&self) -> f64 {
+        let p = &self.params;
+        if self.in_bout {
+            p.min_interval_s.max(p.rel_interval * self.period())
+        } else {
+            p.min_interval_s
+        }
+    }
+
+    /// Current step period, s (0.5 before any bout).
+    fn period(&self) -> f64 {
+        median(&self.intervals).unwrap_or(0.5)
+    }
+
+    fn on_candidate(&mut self, c: Candidate) {
+        self.peaks.push_back((c.t, c.peak));
+        while self.peaks.len() > PEAK_HISTORY {
+            self.peaks.pop_front();
+        }
+        let p = self.params;
+        if self.in_bout {
+            let dt = c.t - self.last_step_t;
+            let period = self.period();
+            let fill = p.fill_ratio > 0.0 && dt > p.fill_ratio * period;
+            if dt <= p.max_interval_s && dt < p.end_ratio * period {
+                if fill {
+                    // Filled steps stay out of the period estimate: no feedback.
+                    self.emit(Candidate { t: self.last_step_t + 0.5 * dt, ..c });
+                } else {
+                    push_bounded(&mut self.intervals, dt, PERIOD_HISTORY);
+                }
+                self.emit(c);
+                return;
+            }
+            self.in_bout = false;
+            self.intervals.clear();
+        }
+        if self.pending.last().is_some_and(|l| c.t - l.t > p.max_interval_s) {
+            self.pending.clear();
+        }
+        self.pending.push(c);
+        if self.pending.len() > p.confirm_steps {
+            self.pending.remove(0);
+        }
+        if self.pending.len() == p.confirm_steps && self.regular() {
+            self.in_bout = true;
+            self.intervals.clear();
+            for w in self.pending.windows(2) {
+                push_bounded(&mut self.intervals, w[1].t - w[0].t, PERIOD_HISTORY);
+            }
+            for c in std::mem::take(&mut self.pending) {
+                self.emit(c);
+            }
+        }
+    }
+
+    /// The pending candidates look like walking: steps apart by `min_interval_s`..`max_interval_s`,
+    /// strides (two steps: left and right may differ, e.g. in a pocket) within `confirm_ratio`.
+    fn regular(&self) -> bool {
+        let p = &self.params;
+        let t: Vec<f64> = self.pending.iter().map(|c| c.t).collect();
+        if t.windows(2).any(|w| !(w[1] - w[0] >= p.min_interval_s && w[1] - w[0] <= p.max_interval_s)) {
+            return false;
+        }
+        let ratio = |lag: usize| {
+            let spans: Vec<f64> = t.windows(lag + 1).map(|w| w[lag] - w[0]).collect();
+            let lo = spans.iter().cloned().fold(f64::INFINITY, f64::min);
+            let hi = spans.iter().cloned().fold(0.0, f64::max);
+            if spans.is_empty() { 1.0 } else { hi / lo }
+        };
+        ratio(1) <= p.confirm_ratio && (t.len() < 4 || ratio(2) <= p.stride_ratio)
+    }
+
+    fn emit(&mut self, c: Candidate) {
+        self.last_step_t = c.t;
+        self.count += 1;
+        self.events.push_back(StepEvent { t: c.t, cadence_spm: 60.0 / self.period(), heading_deg: c.heading });
+    }
+}
+
+fn push_bounded(v: &mut VecDeque<f64>, x: f64, n: usize) {
+    v.push_back(x);
+    while v.len() > n {
+        v.pop_front();
+    }
+}
+
+fn median(v: &VecDeque<f64>) -> Option<f64> {
+    if v.is_empty() {
+        return None;
+    }
+    let mut s: Vec<f64> = v.iter().cloned().collect();
+    s.sort_by(|a, b| a.total_cmp(b));
+    let n = s.len();
+    Some(if n % 2 == 1 { s[n / 2] } else { 0.5 * (s[n / 2 - 1] + s[n / 2]) })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::{FRAC_PI_2, PI};
+
+    /// Small deterministic generator (no dependency): uniform in [-1, 1).
+    struct Lcg(u64);
+    impl Lcg {
+        fn next(&mut self) -> f64 {
+            self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        }
+    }
+
+    fn quantize(v: Vector3<f64>) -> Vector3<f64> {
+        v.map(|c| (c * 10.0).round() / 10.0)
+    }
+
+    /// Vertical acceleration of a walker: a heel-strike pulse per step plus a sway, m/s².
+    fn walk_accel(t: f64, t0: f64, t1: f64, step_hz: f64) -> f64 {
+        if t < t0 || t > t1 {
+            return 0.0;
+        }
+        let ph = ((t - t0) * step_hz).fract();
+        let pulse = 4.0 * (-((ph - 0.15) / 0.07).powi(2)).exp();
+        pulse + 1.2 * (2.0 * PI * ph).cos() - 4.0 * 0.07 * PI.sqrt() * step_hz
+    }
+
+    /// Runs a synthetic recording at `hz` (±20 % jitter) and returns the reported steps.
+    fn run(hz: f64, seconds: f64, accel: impl Fn(f64, &mut Lcg) -> Vector3<f64>, q: impl Fn(f64) -> UnitQuaternion<f64>) -> Vec<StepEvent> {
+        let mut d = StepDetector::new(StepParams::default());
+        let mut rng = Lcg(7);
+        let mut out = Vec::new();
+        let mut t = 0.0;
+        while t < seconds {
+            let a = quantize(accel(t, &mut rng));
+            if let Some(e) = d.update(t, Some(&a), &q(t)) {
+                out.push(e);
+            }
+            while let Some(e) = d.next_event() {
+                out.push(e);
+            }
+            t += (1.0 + 0.2 * rng.next()) / hz;
+        }
+        assert_eq!(d.count() as usize, out.len());
+        out
+    }
+
+    fn walking_phone(t: f64, rng: &mut Lcg, step_hz: f64) -> Vector3<f64> {
+        // Phone held up in portrait: world up is device +y; noise on all axes.
+        let up = 9.81 + walk_accel(t, 2.0, 32.0, step_hz);
+        Vector3::new(0.3 * rng.next(), up, 1.5 + 0.3 * rng.next())
+    }
+
+    fn held_up_facing(heading_deg: f64) -> UnitQuaternion<f64> {
+        UnitQuaternion::from_axis_angle(&Vector3::z_axis(), -heading_deg.to_radians())
+            * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), FRAC_PI_2)
+    }
+
+    #[test]
+    fn heading_held_up_is_camera_direction() {
+        for h in [0.0, 45.0, 90.0, 200.0, 359.0] {
+            let got = heading_of_travel(&held_up_facing(h)).unwrap();
+            assert!(((got - h + 540.0) % 360.0 - 180.0).abs() < 1e-9, "{h} → {got}");
+        }
+        // Landscape (rolled 90° about the device's z) still faces where the camera looks.
+        let landscape = held_up_facing(30.0) * UnitQuaternion::from_axis_angle(&Vector3::z_axis(), FRAC_PI_2);
+        assert!((heading_of_travel(&landscape).unwrap() - 30.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn heading_flat_is_top_edge_and_blends_smoothly() {
+        // Flat, screen up, top edge towards +X (east).
+        let flat_east = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), -FRAC_PI_2);
+        assert!((heading_of_travel(&flat_east).unwrap() - 90.0).abs() < 1e-9);
+        assert!(heading_of_travel(&UnitQuaternion::identity()).unwrap().abs() < 1e-9);
+        // From flat to held up through every tilt: the heading never leaves the facing direction.
+        // On through held up to looking at the ceiling (the bottom edge then points forward).
+        for i in 0..=180 {
+            let tilt = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), -1.0)
+                * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), (i as f64).to_radians());
+            let h = heading_of_travel(&tilt).unwrap();
+            assert!((h - 1f64.to_degrees()).abs() < 1e-6, "tilt {i}: {h}");
+        }
+    }
+
+    #[test]
+    fn heading_in_landscape_looking_down_stays_close() {
+        let landscape = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), -20f64.to_radians())
+            * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), FRAC_PI_2)
+            * UnitQuaternion::from_axis_angle(&Vector3::z_axis(), FRAC_PI_2);
+        let h = heading_of_travel(&landscape).unwrap();
+        assert!(wrap(h).abs() < 10.0, "{h}");
+    }
+
+    fn wrap(d: f64) -> f64 {
+        (d + 540.0) % 360.0 - 180.0
+    }
+
+    #[test]
+    fn heading_undefined_when_no_forward() {
+        // Flat screen up, then tipped 40° over the top edge: the camera looks down and backwards.
+        let q = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), -40f64.to_radians());
+        assert_eq!(heading_of_travel(&q), None);
+        let bad = UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(f64::NAN, 0.0, 0.0, 0.0));
+        assert_eq!(heading_of_travel(&bad), None);
+    }
+
+    #[test]
+    fn counts_a_synthetic_walk_at_any_rate() {
+        for hz in [50.0, 60.0, 100.0, 400.0] {
+            for step_hz in [1.4, 1.8, 2.3] {
+                let truth = (30.0 * step_hz) as i64 + 1;
+                let ev = run(hz, 36.0, |t, r| walking_phone(t, r, step_hz), |_| held_up_facing(90.0));
+                let n = ev.len() as i64;
+                assert!((n - truth).abs() <= 1, "{hz} Hz, {step_hz} steps/s: {n} of {truth}");
+                // The bout's first steps are reported with their own times.
+                assert!(ev[0].t < 2.0 + 1.0 / step_hz, "first step at {}", ev[0].t);
+                let last = ev.last().unwrap();
+                assert!((last.cadence_spm - 60.0 * step_hz).abs() < 5.0, "cadence {}", last.cadence_spm);
+                assert!(ev.iter().all(|e| (e.heading_deg.unwrap() - 90.0).abs() < 1e-6));
+            }
+        }
+    }
+
+    #[test]
+    fn standing_turning_tilting_and_shaking_are_not_steps() {
+        // Standing still with sensor noise.
+        let still = run(60.0, 60.0, |_, r| Vector3::new(0.05 * r.next(), 9.81 + 0.05 * r.next(), 0.3), |_| UnitQuaternion::identity());
+        assert!(still.is_empty(), "still: {}", still.len());
+        // Turning and tilting the phone slowly: gravity moves between axes, |a| stays near g.
+        let turning = run(60.0, 60.0, |t, r| {
+            let pitch = 0.6 * (0.7 * t).sin();
+            let yaw_rate = 1.0;
+            let centripetal = 0.1 * yaw_rate * yaw_rate; // phone 10 cm from the turning axis
+            Vector3::new(centripetal + 0.1 * r.next(), 9.81 * pitch.cos(), 9.81 * pitch.sin())
+        }, |t| held_up_facing(57.0 * t));
+        assert!(turning.is_empty(), "turning: {}", turning.len());
+        // Small irregular shakes (hand tremor, fidgeting): ±0.8 m/s² noise, bumps at random times.
+        let shaking = run(60.0, 60.0, |_, r| {
+            let bump = if r.next() > 0.98 { 3.0 } else { 0.0 };
+            Vector3::new(0.8 * r.next(), 9.81 + 0.8 * r.next() + bump, 0.8 * r.next())
+        }, |_| UnitQuaternion::identity());
+        assert!(shaking.len() <= 1, "shaking: {}", shaking.len());
+    }
+
+    #[test]
+    fn three_bumps_are_not_a_walk() {
+        let ev = run(60.0, 10.0, |t, _| {
+            let bump = [2.0, 2.5, 3.0].iter().any(|b| (t - b).abs() < 0.05);
+            Vector3::new(0.0, 9.81 + if bump { 5.0 } else { 0.0 }, 0.0)
+        }, |_| UnitQuaternion::identity());
+        assert!(ev.is_empty());
+    }
+
+    #[test]
+    fn bad_input_never_panics_and_counting_resumes() {
+        let mut d = StepDetector::new(StepParams::default());
+        let q = UnitQuaternion::identity();
+        let bad = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e308, -1e308];
+        for (i, &x) in bad.iter().enumerate() {
+            d.update(x, Some(&Vector3::new(0.0, 0.0, 9.8)), &q);
+            d.update(i as f64 * 0.01, Some(&Vector3::new(x, 0.0, 9.8)), &q);
+            d.update(i as f64 * 0.01, None, &q);
+        }
+        d.update(-5.0, Some(&Vector3::new(0.0, 0.0, 9.8)), &q); // backwards
+        d.update(1e9, Some(&Vector3::new(0.0, 0.0, 9.8)), &q); // huge gap
+        d.update(1e9 + 0.01, Some(&Vector3::new(1e300, 1e300, 1e300)), &q); // huge value
+        let mut rng = Lcg(3);
+        let mut n = 0;
+        for k in 0..(30 * 60) {
+            let t = 1e9 + 0.02 + k as f64 / 60.0;
+            let a = walking_phone(t - 1e9, &mut rng, 1.8);
+            n += d.update(t, Some(&a), &q).is_some() as usize;
+            while d.next_event().is_some() {
+                n += 1;
+            }
+        }
+        assert!((n as i64 - 51).abs() <= 2, "{n} steps after bad input"); // 28 s at 1.8 steps/s
+    }
+
+    #[test]
+    fn bad_params_are_sanitised() {
+        let p = StepParams { grid_hz: f64::NAN, confirm_steps: 0, ..StepParams::default() };
+        let d = StepDetector::new(p);
+        assert_eq!(d.params().grid_hz, 50.0);
+        assert_eq!(d.params().confirm_steps, 1);
+    }
+}
