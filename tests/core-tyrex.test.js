@@ -1,0 +1,75 @@
+// The WASM core on the Tyrex recordings (real phones, motion-capture truth; CeCILL v2.1, Inria
+// Tyrex/NeCS, Michel et al., PerCom 2017): accuracy bounds per file for `fused`, set from what
+// was measured (see the closing note of issue 2), and ordering checks against plain integration.
+
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { existsSync } from "node:fs";
+import { replayLog } from "../tools/replay.js";
+import { evaluate, median } from "../tools/eval.js";
+
+const DIR = new URL("../../shared/datasets/tyrex/", import.meta.url).pathname;
+
+// file: [drift RMSE bound, inclination RMSE bound] in degrees, about 1.2× the measured values.
+const BOUNDS = {
+  Guillaume_iPhone5_NoDist_Swinging: [24, 4.5],
+  "Thibaud_Nexus5_Dist_Texting-uncal": [40, 2.0],
+  Thibaud_Nexus5_Dist_Texting: [4.5, 1.3],
+  "Thibaud_Nexus5_NoDist_AR-uncal": [14.5, 3.1],
+  Thibaud_Nexus5_NoDist_AR: [4.0, 1.8],
+  "Thibaud_Nexus5_NoDist_FrontPocket-uncal": [29.5, 6.7],
+  Thibaud_Nexus5_NoDist_FrontPocket: [4.5, 1.6],
+  Thibaud_iPhone4S_Dist_AR: [71, 1.6],
+  Thibaud_iPhone5_NoDist_Phoning: [13.7, 4.3],
+};
+
+const have = existsSync(DIR);
+const results = {};
+
+async function metrics(name, method, headingAid = true) {
+  const key = `${name}/${method}/${headingAid}`;
+  results[key] ??= evaluate(await replayLog(`${DIR}${name}.jsonl`, { method, headingAid }));
+  return results[key];
+}
+
+for (const [name, [driftBound, inclBound]] of Object.entries(BOUNDS)) {
+  test(`fused on ${name}`, { skip: !have && "../shared/datasets/tyrex not present" }, async () => {
+    const m = await metrics(name, "fused");
+    console.log(`${name}: drift ${m.driftRmse.toFixed(2)} (bound ${driftBound}), inclination ${m.inclinationRmse.toFixed(2)} (bound ${inclBound})`);
+    assert.ok(m.n > 6000, `scored ${m.n} truth ticks`);
+    assert.ok(m.driftRmse <= driftBound, `drift RMSE ${m.driftRmse.toFixed(2)} > ${driftBound}`);
+    assert.ok(m.inclinationRmse <= inclBound, `inclination RMSE ${m.inclinationRmse.toFixed(2)} > ${inclBound}`);
+  });
+}
+
+test("fused beats plain integration on every biased gyro (-uncal and iOS raw)", { skip: !have }, async () => {
+  for (const name of Object.keys(BOUNDS).filter((n) => n.endsWith("-uncal") || n.includes("iPhone"))) {
+    const [f, g] = [await metrics(name, "fused"), await metrics(name, "gyro")];
+    assert.ok(f.driftRmse < g.driftRmse, `${name}: fused ${f.driftRmse.toFixed(1)} vs gyro ${g.driftRmse.toFixed(1)}`);
+    assert.ok(f.inclinationRmse < g.inclinationRmse, `${name}: inclination`);
+  }
+});
+
+test("fused stays within 1 degree of plain integration where the gyro is calibrated", { skip: !have }, async () => {
+  for (const name of Object.keys(BOUNDS).filter((n) => n.startsWith("Thibaud_Nexus5") && !n.endsWith("-uncal"))) {
+    const [f, g] = [await metrics(name, "fused"), await metrics(name, "gyro")];
+    assert.ok(f.driftRmse < g.driftRmse + 1, `${name}: fused ${f.driftRmse.toFixed(2)} vs gyro ${g.driftRmse.toFixed(2)}`);
+    assert.ok(f.inclinationRmse < g.inclinationRmse, `${name}: inclination ${f.inclinationRmse} vs ${g.inclinationRmse}`);
+  }
+});
+
+test("category medians (printed)", { skip: !have }, async () => {
+  const names = Object.keys(BOUNDS);
+  const med = async (filter, key = "driftRmse", aid = true) =>
+    median(await Promise.all(names.filter(filter).map(async (n) => (await metrics(n, "fused", aid))[key])));
+  const rows = {
+    "Android calibrated": await med((n) => n.startsWith("Thibaud_Nexus5") && !n.endsWith("-uncal")),
+    "AR-style holding": await med((n) => n.includes("_AR")),
+    "iOS raw gyro": await med((n) => n.includes("iPhone")),
+    "Android uncalibrated": await med((n) => n.endsWith("-uncal")),
+    "inclination, all": await med(() => true, "inclinationRmse"),
+    "Android uncalibrated, no heading aid": await med((n) => n.endsWith("-uncal"), "driftRmse", false),
+  };
+  for (const [k, v] of Object.entries(rows)) console.log(`median ${k}: ${v.toFixed(2)} deg`);
+  assert.ok(rows["Android calibrated"] < 6);
+});
