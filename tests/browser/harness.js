@@ -93,12 +93,19 @@ export async function launch(options = {}) {
   });
 }
 
-/** Waits until pred(window.panowalk.state(), arg) is true; resolves the state. */
-export async function waitState(page, pred, arg = null, timeout = 15000) {
-  // A source string evaluated by DevTools: the app's CSP forbids eval inside the page itself.
-  const expr = `(() => { const s = window.panowalk?.state?.(); return !!s && (${pred.toString()})(s, ${JSON.stringify(arg)}); })()`;
-  await page.waitForFunction(expr, null, { timeout, polling: 50 });
-  return page.evaluate(() => window.panowalk.state());
+/**
+ * Polls window.panowalk.state() until pred(state, arg) holds (checked here in Node: the app's CSP
+ * forbids string evaluation in the page, which Playwright's waitForFunction uses). Resolves the state.
+ */
+export async function waitState(page, pred, arg = null, timeout = 30_000) {
+  const end = Date.now() + timeout;
+  let s = null;
+  for (;;) {
+    s = await page.evaluate(() => window.panowalk?.state?.() ?? null).catch(() => null);
+    if (s && pred(s, arg)) return s;
+    if (Date.now() > end) throw new Error(`timed out after ${timeout} ms waiting for ${pred}; last state ${JSON.stringify(s)}`);
+    await new Promise((ok) => setTimeout(ok, 100));
+  }
 }
 
 /** Mean and spread of a PNG screenshot's pixels (decoded in the page, no image library here). */

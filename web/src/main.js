@@ -4,7 +4,7 @@
 import "./style.css";
 import init from "../../wasm-core/pkg/panowalk_core.js";
 import wasmUrl from "../../wasm-core/pkg/panowalk_core_bg.wasm?url";
-import { MotionPipeline } from "./pipeline.js";
+import { DEFAULT_METHOD, MotionPipeline } from "./pipeline.js";
 import { Viewer } from "./viewer/viewer.js";
 import { DragControls } from "./viewer/controls.js";
 import { cameraQuaternion, viewAngles } from "./viewer/camera.js";
@@ -12,7 +12,7 @@ import { DeviceMotionSource } from "./sensors/motion.js";
 import { requestMotionPermission, secureContextProblem } from "./sensors/permissions.js";
 import { readScreenAngle, watchScreenAngle } from "./sensors/screen.js";
 import { watchOrientation } from "./sensors/orientation.js";
-import { loadTour, TourNavigator } from "./scenes/tour-source.js";
+import { loadTour, navigatorGoTo, sceneById, TourNavigator } from "./scenes/tour-source.js";
 import { SceneManager } from "./scenes/scenes.js";
 import { readLog, Replayer } from "./replay/replayer.js";
 import { Recorder, download } from "./replay/recorder.js";
@@ -42,6 +42,7 @@ const app = {
   recorder: null,
   frames: 0,
   anchored: false, // tour frame anchored to the current attitude source
+  lastStep: null,
 };
 const camQ = { x: 0, y: 0, z: 0, w: 1 };
 const angles = { yaw: 0, pitch: 0, roll: 0 };
@@ -80,6 +81,7 @@ function state() {
     fading: viewer ? viewer.fading() : false,
     replay: app.replayer ? { done: app.replayer.done, progress: app.replayer.progress() } : null,
     recording: app.recorder !== null,
+    lastStep: app.lastStep,
     note: app.note,
     error: app.error,
     maxTextureSize: viewer?.maxTextureSize ?? 0,
@@ -98,17 +100,16 @@ async function openTour(url) {
     fail(e.message);
     return false;
   }
-  const { tour, errors, raw } = loaded;
+  const { tour, errors, warnings, raw } = loaded;
   if (errors.length) messages.show("tour-warn", `Tour problems (the rest works): ${errors.join("; ")}`, "warn");
+  for (const w of warnings) console.warn(w);
   scenes.setTour(tour, loaded.base);
   app.tour = tour;
   app.credits = new Map((raw.scenes ?? []).map((s) => [s?.id, typeof s?.credit === "string" ? s.credit : raw.credit]));
   app.navigator = new TourNavigator(tour);
   $("tour-title").textContent = tour.title || "";
-  const start = tour.start;
-  const s = tour.byId.get(start);
-  scenes.setAnchor(0, s.startBearing ?? 0);
-  return scenes.show(start, performance.now(), { instant: true });
+  setAnchor(angles.yaw, sceneById(tour, tour.start).startBearing);
+  return scenes.show(tour.start, performance.now(), { instant: true });
 }
 
 function onScene(scene) {
@@ -120,7 +121,7 @@ function onScene(scene) {
   for (const l of scene.links) {
     const b = document.createElement("button");
     b.type = "button";
-    b.textContent = `→ ${app.tour.byId.get(l.to)?.title ?? l.to}`;
+    b.textContent = `→ ${sceneById(app.tour, l.to)?.title ?? l.to}`;
     b.addEventListener("click", () => goTo(l.to));
     bar.append(b);
   }
@@ -128,9 +129,18 @@ function onScene(scene) {
 
 async function goTo(id) {
   const from = scenes.current?.id;
-  app.navigator?.goTo?.(id);
+  if (app.navigator) navigatorGoTo(app.navigator, app.tour, id);
   const ok = await scenes.show(id, performance.now());
-  if (!ok && from) app.navigator?.goTo?.(from); // stay where the person is
+  if (!ok && from && app.navigator) navigatorGoTo(app.navigator, app.tour, from); // stay where the person is
+}
+
+/**
+ * One tour frame for the view and for walking: camera yaw `cameraYawDeg` shows the current scene's
+ * tour bearing `bearingDeg`. The navigator's world heading is the displayed camera yaw (drag included).
+ */
+function setAnchor(cameraYawDeg, bearingDeg) {
+  scenes.setAnchor(cameraYawDeg, bearingDeg);
+  if (app.navigator) app.navigator.anchor(sceneById(app.tour, app.tour.start).startBearing + scenes.anchor);
 }
 
 /** Tour bearing (deg) the person is looking towards, drag included. */
@@ -141,9 +151,15 @@ function bearingNow() {
 function onStep(step) {
   if (!app.navigator || !scenes.current || scenes.pending) return;
   // step.heading: deg clockwise from the core's world +Y = the camera yaw without the drag offset.
-  const bearing = scenes.bearingAt(step.heading - view.dragYaw / DEG);
-  const next = app.navigator.step({ t: step.t, heading: step.heading, bearing });
-  if (next && next !== scenes.current.id) goTo(next);
+  const heading = Number.isFinite(step.heading) ? step.heading - view.dragYaw / DEG : null;
+  app.lastStep = { t: step.t, heading, bearing: heading === null ? null : scenes.bearingAt(heading) };
+  const sw = app.navigator.onStep({ t: step.t, heading });
+  if (sw && sw.to !== scenes.current.id) showSwitch(sw);
+}
+
+async function showSwitch(sw) {
+  const ok = await scenes.show(sw.to, performance.now());
+  if (!ok) navigatorGoTo(app.navigator, app.tour, sw.from); // image failed: stay, and keep walking from here
 }
 
 // ---- attitude sources -------------------------------------------------------------------------
@@ -226,7 +242,7 @@ function recenter() {
   view.dragYaw = 0;
   view.dragPitch = 0;
   frameCamera();
-  scenes.setAnchor(angles.yaw, scenes.current?.startBearing ?? 0);
+  setAnchor(angles.yaw, scenes.current?.startBearing ?? 0);
 }
 
 function toggleGyro() {
@@ -236,7 +252,7 @@ function toggleGyro() {
   // Keep the picture where it is: move the drag offset instead of jumping.
   view.dragPitch = app.gyro ? 0 : angles.pitch * DEG;
   frameCamera();
-  scenes.setAnchor(angles.yaw, bearing);
+  setAnchor(angles.yaw, bearing);
 }
 
 function toggleRecord() {
@@ -309,7 +325,7 @@ function frame(now) {
   pipeline.flush();
   frameCamera();
   if (!app.anchored && (!app.gyro || app.source === "drag" || pipeline.initialized())) {
-    scenes.setAnchor(angles.yaw, bearing);
+    setAnchor(angles.yaw, bearing);
     app.anchored = true;
   }
   viewer.render(camQ, view.fov, now);
@@ -333,7 +349,12 @@ async function main() {
     fail(`This browser cannot draw the panorama (WebGL unavailable: ${e.message}).`);
     return;
   }
-  pipeline = new MotionPipeline();
+  try {
+    pipeline = new MotionPipeline(params.get("method") ?? DEFAULT_METHOD); // ?method= compares the core's estimators
+  } catch (e) {
+    fail(`Unknown ?method: ${e.message}`);
+    pipeline = new MotionPipeline();
+  }
   pipeline.screenAngle = readScreenAngle();
   watchScreenAngle((a) => pipeline.screen(performance.now() / 1000, a));
   pipeline.on("step", onStep);

@@ -9,9 +9,14 @@ const MAX_ROWS = 4096; // a replay at high speed can bring many rows per frame
 const RATE_WINDOW = 64;
 export const FLAG_REST = 1;
 export const FLAG_INITIALIZED = 4;
+// "static" until the seed/fused estimators stop taking a steady turn for bias (a 0.5 rad/s turn
+// for 3 s came out 25° short with "fused" in tests/browser/live-sensors.test.js).
+export const DEFAULT_METHOD = "static";
 
 export class MotionPipeline {
-  constructor() {
+  /** method: the core's bias method ("gyro" | "static" | "seed" | "fused"). */
+  constructor(method = DEFAULT_METHOD) {
+    this.method = method;
     this.rows = new Float64Array(MAX_ROWS * ROW);
     this.views = []; // cached subarray views by row count, so flushing allocates no view
     this.quats = new Float64Array(MAX_ROWS * 4); // the core's attitude per row, for the step detector
@@ -32,7 +37,7 @@ export class MotionPipeline {
   reset() {
     this.core?.free();
     this.steps?.free();
-    this.core = new MotionCore("fused", true, 0);
+    this.core = new MotionCore(this.method, true, 0);
     this.steps = new StepCounter();
     this.n = 0;
     this.timeCount = 0;

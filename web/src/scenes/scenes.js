@@ -2,7 +2,7 @@
 // shows no spinner), shows a scene with a cross-fade, and places its link hotspots.
 
 import { loadPanoramaTexture } from "../viewer/texture.js";
-import { imageUrl } from "./tour-source.js";
+import { imageUrl, sceneById } from "./tour-source.js";
 
 export class SceneManager {
   /** onError(message) is told about images that failed; the current scene stays. */
@@ -30,11 +30,13 @@ export class SceneManager {
   load(id) {
     let p = this.cache.get(id);
     if (!p) {
-      const scene = this.tour.byId.get(id);
-      p = loadPanoramaTexture(imageUrl(scene, this.base), this.viewer.maxTextureSize).then((r) => {
-        this.viewer.prepare(r.texture);
-        return r;
-      });
+      const scene = sceneById(this.tour, id);
+      p = Promise.resolve()
+        .then(() => loadPanoramaTexture(imageUrl(scene, this.base), this.viewer.maxTextureSize))
+        .then((r) => {
+          this.viewer.prepare(r.texture);
+          return r;
+        });
       this.cache.set(id, p);
       p.catch(() => this.cache.delete(id)); // let a later attempt retry
     }
@@ -43,7 +45,7 @@ export class SceneManager {
 
   /** Shows scene `id`; resolves true when shown, false when its image failed (message sent). */
   async show(id, nowMs, { instant = false } = {}) {
-    const scene = this.tour.byId.get(id);
+    const scene = sceneById(this.tour, id);
     if (!scene) {
       this.onError(`The tour has no scene "${id}".`);
       return false;
@@ -84,7 +86,7 @@ export class SceneManager {
   placeHotspots() {
     const s = this.current;
     this.viewer.setHotspots(
-      s.links.map((l) => ({ yawDeg: this.anchor + l.bearing, label: this.tour.byId.get(l.to)?.title ?? l.to, data: { to: l.to } })),
+      s.links.map((l) => ({ yawDeg: this.anchor + l.bearing, label: sceneById(this.tour, l.to)?.title ?? l.to, data: { to: l.to } })),
     );
   }
 

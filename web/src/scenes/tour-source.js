@@ -1,11 +1,11 @@
-// Where the app gets its tour: fetch a tour.json (same origin only) and parse it. Parsing and the
-// switching decision belong to web/src/tour.js; this file is the one place that points at it.
+// Where the app gets its tour: fetch a tour.json (same origin only) and parse it with the tour
+// logic (web/src/tour.js). The one place the app touches tour.js's data shapes.
 
-import * as tourLogic from "./tour-fallback.js";
+import { parseTour, sceneById, imageUrl as tourImageUrl, TourNavigator } from "../tour.js";
 
-export const { parseTour, TourNavigator } = tourLogic;
+export { TourNavigator, sceneById };
 
-/** Resolves { tour, errors: [string], base: URL, raw: the JSON } or throws an Error with a readable message. */
+/** Resolves { tour, errors, warnings, base: URL, raw: the JSON } or throws an Error with a readable message. */
 export async function loadTour(url) {
   const abs = new URL(url, location.href);
   if (abs.origin !== location.origin) throw new Error(`Tour ${url} is on another origin; only same-origin tours are loaded.`);
@@ -16,18 +16,28 @@ export async function loadTour(url) {
     throw new Error(`Could not fetch the tour ${abs.pathname} (${e.message}).`);
   }
   if (!res.ok) throw new Error(`The tour ${abs.pathname} could not be loaded: HTTP ${res.status}.`);
-  let json;
+  const text = await res.text();
+  let raw;
   try {
-    json = await res.json();
+    raw = JSON.parse(text);
   } catch (e) {
     throw new Error(`The tour ${abs.pathname} is not valid JSON (${e.message}).`);
   }
-  const { tour, errors } = parseTour(json, abs.pathname);
+  const { tour, errors, warnings } = parseTour(raw, abs.pathname);
   if (!tour) throw new Error(`The tour ${abs.pathname} is not usable: ${errors.join("; ")}`);
-  return { tour, errors, base: abs, raw: json };
+  return { tour, errors, warnings, base: abs, raw };
 }
 
-/** Absolute URL of a scene's image (relative to the tour file). */
+/** Absolute URL of a scene's image (relative to the tour file); throws for another origin. */
 export function imageUrl(scene, base) {
-  return new URL(scene.image, base).href;
+  const url = tourImageUrl(scene, base);
+  if (new URL(url).origin !== location.origin) throw new Error(`its image ${scene.image} is on another origin; only same-origin images are loaded`);
+  return url;
+}
+
+/** Moves the navigator to a scene chosen by a tap (not by walking). */
+export function navigatorGoTo(nav, tour, id) {
+  // TourNavigator has no public method for this yet: set its scene and start the run afresh.
+  nav.scene = sceneById(tour, id);
+  nav.run = { to: null, n: 0, lastT: -Infinity };
 }
