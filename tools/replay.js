@@ -1,17 +1,26 @@
-// Replays a log through the WASM core: motion rows in batches, os_orientation as heading references.
+// Replays a log through the WASM core: motion rows in batches, os_orientation as heading references;
+// the step detector runs on the same rows with the core's attitude of each row.
 
 import { MotionCore } from "./core.js";
+import { StepCounter } from "../wasm-core/pkg/panowalk_core.js";
 import { readLogFile } from "./logfile.js";
 import { writeMotionRow, ROW } from "../web/src/frames.js";
 
 const BATCH = 2048;
 
 /**
- * Runs `path` through a new core. Returns {header, times, estimates (Float64Array, stride
- * `stride`), truth: [{t, q}], steps: [t], stepCount, counters, accelSign, skipped}.
+ * Runs `path` through a new core and step detector. Returns {header, times, estimates
+ * (Float64Array, stride `stride`), truth: [{t, q}], steps: [t] (the log's true steps), stepCount,
+ * detected: [{t, cadence, heading, row}] (the detector's steps, `row` = index of the motion event
+ * after which each was reported; heading null when undefined), counters, accelSign, skipped}.
+ * `stepParams`: {name: value} of the detector's StepParams (tuning and tests only).
  */
-export async function replayLog(path, { method = "fused", headingAid = true, accelSign = 0, onWarning } = {}) {
+export async function replayLog(path, { method = "fused", headingAid = true, accelSign = 0, stepParams = {}, onWarning } = {}) {
   const core = new MotionCore(method, headingAid, accelSign);
+  const counter = new StepCounter();
+  for (const [k, v] of Object.entries(stepParams)) counter.setParam(k, v);
+  const evStride = StepCounter.eventStride();
+  const detected = [];
   const stride = MotionCore.outputStride();
   const rows = new Float64Array(BATCH * ROW);
   let n = 0;
@@ -24,7 +33,16 @@ export async function replayLog(path, { method = "fused", headingAid = true, acc
   let stepCount = null;
   const flush = () => {
     if (n === 0) return;
-    chunks.push(core.pushBatch(rows.subarray(0, n * ROW)));
+    const batch = rows.subarray(0, n * ROW);
+    const est = core.pushBatch(batch);
+    chunks.push(est);
+    const quats = new Float64Array(n * 4);
+    for (let i = 0; i < n; i++) quats.set(est.subarray(i * stride, i * stride + 4), i * 4);
+    const ev = counter.pushBatch(batch, quats);
+    const first = times.length - n;
+    for (let i = 0; i < ev.length; i += evStride) {
+      detected.push({ t: ev[i], cadence: ev[i + 1], heading: Number.isFinite(ev[i + 2]) ? ev[i + 2] : null, row: first + ev[i + 3] });
+    }
     n = 0;
   };
   for await (const ev of readLogFile(path, onWarning)) {
@@ -72,10 +90,42 @@ export async function replayLog(path, { method = "fused", headingAid = true, acc
     truth,
     steps,
     stepCount: stepCount ?? (steps.length || null),
+    detected,
     counters: { samples, ignored, clipped, gaps, headingRefs },
     accelSign: core.accelSign(),
     skipped: end?.skipped ?? {},
   };
   core.free();
+  counter.free();
   return result;
+}
+
+/** World heading of travel (degrees clockwise from world +Y) of estimate `i`, or null. */
+export function headingAt(r, i) {
+  const o = i * r.stride;
+  const h = StepCounter.headingOfTravel(r.estimates[o], r.estimates[o + 1], r.estimates[o + 2], r.estimates[o + 3]);
+  return Number.isFinite(h) ? h : null;
+}
+
+/** Seconds after the first motion event at which a replay anchors the tour (the core has settled). */
+export const ANCHOR_AFTER_S = 1;
+
+/**
+ * Runs the replay's detected steps through a TourNavigator (web/src/tour.js), anchored on the
+ * phone's heading `ANCHOR_AFTER_S` after the start. Returns {anchor: {t, heading}, switches, final}.
+ */
+export function navigate(r, navigator) {
+  let anchor = null;
+  const t0 = r.times[0];
+  for (let i = 0; i < r.times.length && !anchor; i++) {
+    if (r.times[i] < t0 + ANCHOR_AFTER_S) continue;
+    const h = headingAt(r, i);
+    if (h !== null && navigator.anchor(h)) anchor = { t: r.times[i], heading: h };
+  }
+  const switches = [];
+  for (const s of r.detected) {
+    const sw = navigator.onStep({ t: s.t, heading: s.heading });
+    if (sw) switches.push({ ...sw, row: s.row });
+  }
+  return { anchor, switches, final: navigator.scene.id };
 }

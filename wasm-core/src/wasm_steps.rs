@@ -79,6 +79,18 @@ impl StepCounter {
         out
     }
 
+    /// `steps::heading_of_travel` of an attitude `[w, x, y, z]`: degrees clockwise from world +Y,
+    /// NaN when the pose has no forward direction.
+    #[wasm_bindgen(js_name = headingOfTravel)]
+    pub fn heading_of_travel(w: f64, x: f64, y: f64, z: f64) -> f64 {
+        let v = Quaternion::new(w, x, y, z);
+        let n = v.norm();
+        if !(n.is_finite() && n > 0.5) {
+            return f64::NAN;
+        }
+        crate::steps::heading_of_travel(&UnitQuaternion::new_unchecked(v / n)).unwrap_or(f64::NAN)
+    }
+
     /// Steps reported so far.
     pub fn count(&self) -> f64 {
         self.inner.count() as f64
