@@ -206,8 +206,9 @@ impl MotionCore {
         if let Some(g) = gyro {
             self.integrate(t, dt, g, rest, calibrating);
         }
+        let bias = self.bias();
+        let mut shown = self.stepper.provisional(&self.q, &bias);
         if let (Some(a), true) = (accel, self.initialized) {
-            let shown = self.stepper.provisional(&self.q, &self.bias());
             match &mut self.estimator {
                 Estimator::Fused(f) => f.feed_accel(&shown, &a, dt),
                 _ if t <= self.init_until => self.init_sum += shown * a,
@@ -217,8 +218,9 @@ impl MotionCore {
         if self.initialized && t > self.init_until && self.init_sum != Vector3::zeros() {
             self.q = tilt_fix(&self.init_sum) * self.q;
             self.init_sum = Vector3::zeros();
+            shown = self.stepper.provisional(&self.q, &bias);
         }
-        self.publish(rest);
+        self.publish(&shown, &bias, rest);
         &self.latest
     }
 
@@ -305,17 +307,15 @@ impl MotionCore {
         }
     }
 
-    fn publish(&mut self, rest: bool) {
-        let bias = self.bias();
-        let shown = self.stepper.provisional(&self.q, &bias);
-        let q = if shown.coords.iter().all(|c| c.is_finite()) { shown } else { self.latest.q };
+    fn publish(&mut self, shown: &UnitQuaternion<f64>, bias: &Vector3<f64>, rest: bool) {
+        let q = if shown.coords.iter().all(|c| c.is_finite()) { *shown } else { self.latest.q };
         let accel_trusted = match &self.estimator {
             Estimator::Fused(f) => f.accel_trusted(),
             _ => false,
         };
         self.latest = Estimate {
             q: UnitQuaternion::new_normalize(q.into_inner()),
-            bias: if bias.iter().all(|b| b.is_finite()) { bias } else { Vector3::zeros() },
+            bias: if bias.iter().all(|b| b.is_finite()) { *bias } else { Vector3::zeros() },
             rest,
             accel_trusted,
             initialized: self.initialized,

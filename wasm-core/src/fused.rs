@@ -14,6 +14,7 @@
 //! - Heading aid (optional): the platform's absolute orientation as a slow, gated reference for the
 //!   heading about world z; its heading offset is anchored at the first reading.
 
+use crate::decay::Decay;
 use crate::rest::low_pass;
 use nalgebra::{SMatrix, SVector, UnitQuaternion, Vector2, Vector3};
 use std::f64::consts::PI;
@@ -134,6 +135,16 @@ pub struct FusedFilter {
     last_heading_innovation: Option<f64>,
     heading_rate: f64,
     large_bias: bool,
+    decays: Decays,
+}
+
+/// Cached low-pass decays, one per time constant.
+#[derive(Clone, Copy, Debug)]
+struct Decays {
+    tilt_error: Decay,
+    disturbance: Decay,
+    accel: Decay,
+    correction: Decay,
 }
 
 impl FusedFilter {
@@ -155,6 +166,12 @@ impl FusedFilter {
             last_heading_innovation: None,
             heading_rate: 0.0,
             large_bias: false,
+            decays: Decays {
+                tilt_error: Decay::new(params.tilt_error_tau_s),
+                disturbance: Decay::new(params.disturbance_tau_s),
+                accel: Decay::new(params.accel_tau_s),
+                correction: Decay::new(params.correction_tau_s),
+            },
         };
         f.reset_covariance();
         f
@@ -194,18 +211,36 @@ impl FusedFilter {
     }
 
     /// Covariance propagation after an RK4 step of `h` s ending at `q`, at rate magnitude `rate`.
+    /// F = I except F_θb = −R·h and F_ee = φ·I; written out by blocks (8×8 products cost 4× more).
     pub fn predict(&mut self, q: &UnitQuaternion<f64>, h: f64, rate: f64) {
         let p = &self.params;
-        let mut f = Mn::identity();
-        f.fixed_view_mut::<3, 3>(0, 3).copy_from(&(q.to_rotation_matrix().matrix() * -h));
-        let phi = (-h / p.tilt_error_tau_s).exp();
-        f[(6, 6)] = phi;
-        f[(7, 7)] = phi;
+        let a = q.to_rotation_matrix().into_inner() * -h;
+        let phi = self.decays.tilt_error.at(h);
+        let m = &mut self.p;
+        let p_tb = m.fixed_view::<3, 3>(0, 3).into_owned();
+        let p_bb = m.fixed_view::<3, 3>(3, 3).into_owned();
+        let p_te = m.fixed_view::<3, 2>(0, 6).into_owned();
+        let p_be = m.fixed_view::<3, 2>(3, 6).into_owned();
+        let a_pbb = a * p_bb;
+        let tt = m.fixed_view::<3, 3>(0, 0) + a * p_tb.transpose() + p_tb * a.transpose() + a_pbb * a.transpose();
+        let tb = p_tb + a_pbb;
+        let te = (p_te + a * p_be) * phi;
+        let be = p_be * phi;
+        let ee = m.fixed_view::<2, 2>(6, 6) * (phi * phi);
+        m.fixed_view_mut::<3, 3>(0, 0).copy_from(&tt);
+        m.fixed_view_mut::<3, 3>(0, 3).copy_from(&tb);
+        m.fixed_view_mut::<3, 3>(3, 0).copy_from(&tb.transpose());
+        m.fixed_view_mut::<3, 2>(0, 6).copy_from(&te);
+        m.fixed_view_mut::<2, 3>(6, 0).copy_from(&te.transpose());
+        m.fixed_view_mut::<3, 2>(3, 6).copy_from(&be);
+        m.fixed_view_mut::<2, 3>(6, 3).copy_from(&be.transpose());
+        m.fixed_view_mut::<2, 2>(6, 6).copy_from(&ee);
         let rate_var = (p.gyro_noise.powi(2) + (p.gyro_scale_noise * rate).powi(2)) * h;
         let walk = p.bias_walk.powi(2) * h;
         let e = p.tilt_error_sigma.powi(2) * (1.0 - phi * phi);
-        let q_diag = Vn::from_column_slice(&[rate_var, rate_var, rate_var, walk, walk, walk, e, e]);
-        self.p = f * self.p * f.transpose() + Mn::from_diagonal(&q_diag);
+        for (i, v) in [rate_var, rate_var, rate_var, walk, walk, walk, e, e].into_iter().enumerate() {
+            m[(i, i)] += v;
+        }
         self.tilt_error *= phi;
         self.since_heading_s += h;
     }
@@ -213,9 +248,9 @@ impl FusedFilter {
     /// Feeds one accelerometer reading (device frame) seen at attitude `q`, `dt` s after the last.
     pub fn feed_accel(&mut self, q: &UnitQuaternion<f64>, accel: &Vector3<f64>, dt: f64) {
         let world = q * accel;
-        let k = 1.0 - (-dt.clamp(0.0, 1.0) / self.params.disturbance_tau_s).exp();
+        let k = self.decays.disturbance.gain(dt.clamp(0.0, 1.0));
         self.disturbance += ((accel.norm() - G).abs() - self.disturbance) * k;
-        low_pass(&mut self.accel_world_lp, &world, dt, self.params.accel_tau_s);
+        low_pass(&mut self.accel_world_lp, &world, dt, &mut self.decays.accel);
     }
 
     /// Tilt correction from the low-passed world-frame accelerometer; its white noise grows with
@@ -262,7 +297,7 @@ impl FusedFilter {
             return;
         }
         let c = (after * before.inverse()).scaled_axis() / h;
-        let k = 1.0 - (-h / self.params.correction_tau_s).exp();
+        let k = self.decays.correction.gain(h);
         self.correction_rate += (Vector2::new(c.x, c.y) - self.correction_rate) * k;
         if self.correction_rate.norm() > self.params.large_bias_rate {
             self.enter_large_bias();
@@ -403,8 +438,11 @@ impl FusedFilter {
         let max = self.params.bias_max;
         self.bias = if b.norm() > max { b * (max / b.norm()) } else { b };
         self.tilt_error += Vector2::from(dx.fixed_rows::<2>(6));
-        let ikh = Mn::identity() - k * hm;
-        let p = ikh * self.p * ikh.transpose() + k * rm * k.transpose();
+        // P' = (I − KH) P (I − KH)ᵀ + K R Kᵀ, valid for any (also masked) K, expanded to avoid
+        // 8×8×8 products: P − K(HP) − (HP)ᵀKᵀ + K S Kᵀ.
+        let hp = hm * self.p;
+        let khp = k * hp;
+        let p = self.p - khp - khp.transpose() + k * s * k.transpose();
         let p = (p + p.transpose()) * 0.5;
         if p.iter().all(|v| v.is_finite()) && (0..N).all(|i| p[(i, i)] > 0.0) {
             self.p = p;

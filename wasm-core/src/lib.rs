@@ -4,6 +4,7 @@
 
 pub mod bias;
 pub mod core;
+pub mod decay;
 pub mod frames;
 pub mod fused;
 pub mod integration;

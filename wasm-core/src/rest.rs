@@ -2,6 +2,7 @@
 //! low-passed values for a while. Comparing with the local mean (not with zero) works whatever the
 //! gyro's bias, which may be several deg/s.
 
+use crate::decay::Decay;
 use nalgebra::Vector3;
 
 /// Tuning of [`RestDetector`].
@@ -28,15 +29,16 @@ pub struct RestDetector {
     params: RestParams,
     gyro_lp: Option<Vector3<f64>>,
     accel_lp: Option<Vector3<f64>>,
+    decay: Decay,
     still_for_s: f64,
     still_now: bool,
 }
 
 /// First-order low-pass step; the first value initialises the filter.
-pub fn low_pass(state: &mut Option<Vector3<f64>>, x: &Vector3<f64>, dt: f64, tau: f64) -> Vector3<f64> {
+pub fn low_pass(state: &mut Option<Vector3<f64>>, x: &Vector3<f64>, dt: f64, decay: &mut Decay) -> Vector3<f64> {
     let y = match *state {
         None => *x,
-        Some(y) => y + (x - y) * (1.0 - (-dt.max(0.0) / tau).exp()),
+        Some(y) => y + (x - y) * decay.gain(dt),
     };
     *state = Some(y);
     y
@@ -44,7 +46,7 @@ pub fn low_pass(state: &mut Option<Vector3<f64>>, x: &Vector3<f64>, dt: f64, tau
 
 impl RestDetector {
     pub fn new(params: RestParams) -> Self {
-        RestDetector { params, gyro_lp: None, accel_lp: None, still_for_s: 0.0, still_now: true }
+        RestDetector { params, gyro_lp: None, accel_lp: None, decay: Decay::new(params.lp_tau_s), still_for_s: 0.0, still_now: true }
     }
 
     /// Feeds one sample `dt` seconds after the previous one.
@@ -52,11 +54,11 @@ impl RestDetector {
         let p = self.params;
         let mut still = true;
         if let Some(g) = gyro {
-            let lp = low_pass(&mut self.gyro_lp, g, dt, p.lp_tau_s);
+            let lp = low_pass(&mut self.gyro_lp, g, dt, &mut self.decay);
             still &= (g - lp).norm() < p.gyro_dev_rad_s;
         }
         if let Some(a) = accel {
-            let lp = low_pass(&mut self.accel_lp, a, dt, p.lp_tau_s);
+            let lp = low_pass(&mut self.accel_lp, a, dt, &mut self.decay);
             still &= (a - lp).norm() < p.accel_dev_m_s2;
         }
         self.still_now = still;
