@@ -1,0 +1,55 @@
+// Step counts on the 48 real phone recordings of ../shared/datasets/steps/ (Oxford Step Counter
+// DataSet, CC BY 4.0: D. Salvi, C. Velardo, J. Brynes, L. Tarassenko, "An optimised algorithm for
+// accurate steps counting from smart-phone accelerometry", IEEE EMBC 2018, doi:10.1109/EMBC.2018.8513319;
+// converted to DeviceMotion logs). Bounds are the measured errors (docs/STEPS.md) plus a margin,
+// at the browser's 60 Hz and at the native rate. Skipped when the data set is not on this machine.
+
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { existsSync, readdirSync } from "node:fs";
+import { countSteps, summarize, printReport, detectSteps } from "../tools/commands/steps.js";
+
+const dir = new URL("../../shared/datasets/steps/", import.meta.url).pathname;
+const files = existsSync(dir) ? readdirSync(dir).filter((f) => f.endsWith(".jsonl.gz")).sort().map((f) => dir + f) : [];
+
+// Mean absolute count error bounds, % (measured 60 Hz / native in the comment).
+const BOUNDS = {
+  hand: 0.8, // 0.55 / 0.59
+  armband: 2.8, // 2.21 / 2.21 (truth flicker: see docs/STEPS.md)
+  "back pocket": 1.2, // 0.83 / 0.87
+  "front pocket": 1.5, // 1.05 / 1.05
+  "neck pouch": 1.1, // 0.78 / 0.71
+  bag: 3.0, // 2.41 / 2.08
+  "hand, arm swinging": 7.0, // 5.74 / 5.74 (truth flicker)
+};
+const OVERALL = 1.6; // 1.33 / 1.30
+const WORST_FILE = 6; // % except the flicker-heavy files (more than 10 intervals under 0.3 s)
+
+test("step counts on the open step recordings, 60 Hz and native", { skip: files.length === 0 && `no data set at ${dir}` }, async () => {
+  assert.equal(files.length, 48, "the data set has 48 recordings");
+  const rows = [];
+  for (const f of files) rows.push(await countSteps(f));
+  printReport(rows, [60, 0], (line) => console.log(`# ${line}`));
+  const s = summarize(rows);
+  for (const key of [60, "native"]) {
+    for (const [pos, bound] of Object.entries(BOUNDS)) {
+      const got = s[key].positions[pos];
+      assert.ok(got, `position ${pos} present`);
+      assert.ok(got.mae <= bound, `${pos} @${key}: ${got.mae.toFixed(2)} % > ${bound} %`);
+    }
+    assert.ok(s[key].overall.mae <= OVERALL, `overall @${key}: ${s[key].overall.mae.toFixed(2)} % > ${OVERALL} %`);
+    assert.ok(s[key].outsidePerFile <= 2, `steps outside walking @${key}: ${s[key].outsidePerFile} per file`);
+    for (const r of rows.filter((r) => r.flicker <= 10)) {
+      assert.ok(Math.abs(r.byRate[key].errorPct) <= WORST_FILE, `${r.file} @${key}: ${r.byRate[key].errorPct.toFixed(2)} %`);
+    }
+  }
+});
+
+test("the detector sees no steps in a still phone and in NaN rows", () => {
+  const rows = new Float64Array(60 * 30 * 7).fill(NaN);
+  for (let i = 0; i < 60 * 30; i++) {
+    rows[i * 7] = i / 60;
+    if (i % 7) rows.set([0, 9.8 + (i % 3) * 0.1, 0.2], i * 7 + 4);
+  }
+  assert.deepEqual(detectSteps(rows), []);
+});

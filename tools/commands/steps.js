@@ -1,0 +1,157 @@
+// `panowalk steps`: step counts against the logs' truth, per file, per position and overall, with
+// the browser's ~60 Hz (latest sample every 1/60 s) and at the log's native rate.
+
+import { basename } from "node:path";
+import { parseArgs } from "node:util";
+import "../core.js";
+import { StepCounter } from "../../wasm-core/pkg/panowalk_core.js";
+import { readLogFile } from "../logfile.js";
+import { writeMotionRow, ROW } from "../../web/src/frames.js";
+import { UsageError } from "../cli-options.js";
+
+export const usage = "steps <log>... [--rate 60|native|both] [--param name=value]... [--json]";
+
+export async function run(args) {
+  const { values, positionals } = parseArgs({
+    args,
+    options: { rate: { type: "string", default: "both" }, param: { type: "string", multiple: true, default: [] }, json: { type: "boolean", default: false } },
+    allowPositionals: true,
+  });
+  if (positionals.length === 0) throw new UsageError("steps takes one or more logs");
+  const rates = { 60: [60], native: [0], both: [60, 0] }[values.rate];
+  if (!rates) throw new UsageError(`--rate must be 60, native or both (got ${values.rate})`);
+  const params = {};
+  for (const p of values.param) {
+    const m = /^(\w+)=(.+)$/.exec(p);
+    if (!m || !Number.isFinite(Number(m[2]))) throw new UsageError(`--param takes name=number (got ${p})`);
+    params[m[1]] = Number(m[2]);
+  }
+  const rows = [];
+  for (const file of positionals) rows.push(await countSteps(file, { rates, params }));
+  if (values.json) console.log(JSON.stringify(rows));
+  else printReport(rows, rates, console.log);
+  return rows;
+}
+
+/** Motion rows of a log (accelerometer only matters here), its header and its true steps. */
+export async function readStepLog(file) {
+  let header = null;
+  const t = [];
+  const a = [];
+  const truth = [];
+  let trueCount = null;
+  for await (const ev of readLogFile(file)) {
+    if (ev.type === "header") header = ev;
+    else if (ev.type === "motion") {
+      const g = ev.accelerationIncludingGravity;
+      t.push(ev.t);
+      a.push(g?.x ?? NaN, g?.y ?? NaN, g?.z ?? NaN);
+    } else if (ev.type === "step") truth.push(ev.t);
+    else if (ev.type === "step_count") trueCount = ev.count;
+  }
+  return { header, t: Float64Array.from(t), a: Float64Array.from(a), truth, trueCount: trueCount ?? (truth.length || null) };
+}
+
+/** Core input rows at `hz` (the latest sample at each tick, stamped with the tick), or native when 0. */
+export function motionRows({ t, a }, hz) {
+  const n = t.length;
+  if (!hz) {
+    const rows = new Float64Array(n * ROW).fill(NaN);
+    for (let i = 0; i < n; i++) {
+      rows[i * ROW] = t[i];
+      rows.set(a.subarray(i * 3, i * 3 + 3), i * ROW + 4);
+    }
+    return rows;
+  }
+  if (n === 0) return new Float64Array(0);
+  const ticks = Math.floor((t[n - 1] - t[0]) * hz) + 1;
+  const rows = new Float64Array(ticks * ROW).fill(NaN);
+  let j = 0;
+  for (let k = 0; k < ticks; k++) {
+    const tk = t[0] + k / hz;
+    while (j + 1 < n && t[j + 1] <= tk) j++;
+    rows[k * ROW] = tk;
+    rows.set(a.subarray(j * 3, j * 3 + 3), k * ROW + 4);
+  }
+  return rows;
+}
+
+/** Runs the detector (default StepParams unless `params`) over rows; returns the step times. */
+export function detectSteps(rows, params = {}) {
+  const c = new StepCounter();
+  try {
+    for (const [k, v] of Object.entries(params)) c.setParam(k, v);
+    const ev = c.pushBatch(rows, new Float64Array(0));
+    const out = [];
+    for (let i = 0; i < ev.length; i += StepCounter.eventStride()) out.push(ev[i]);
+    return out;
+  } finally {
+    c.free();
+  }
+}
+
+/** Per-file result: {file, position, truth, flicker, byRate: {60|native: {detected, errorPct, outside}}}. */
+export async function countSteps(file, { rates = [60, 0], params = {} } = {}) {
+  const log = await readStepLog(file);
+  const truth = log.trueCount;
+  const first = log.truth[0] ?? -Infinity;
+  const last = log.truth.at(-1) ?? Infinity;
+  const byRate = {};
+  for (const hz of rates) {
+    const steps = detectSteps(motionRows(log, hz), params);
+    byRate[hz || "native"] = {
+      detected: steps.length,
+      errorPct: truth ? ((steps.length - truth) / truth) * 100 : null,
+      // Steps more than 1 s before the first or after the last true step: standing, handling the phone.
+      outside: log.truth.length ? steps.filter((s) => s < first - 1 || s > last + 1).length : null,
+    };
+  }
+  const iv = log.truth.slice(1).map((s, i) => s - log.truth[i]);
+  return {
+    file,
+    position: log.header?.position ?? log.header?.motion ?? "unknown",
+    duration: log.t.length ? log.t[log.t.length - 1] - log.t[0] : 0,
+    truth,
+    flicker: iv.filter((d) => d < 0.3).length,
+    attribution: log.header?.attribution ? `${log.header.attribution} Licence: ${log.header.license ?? "see the data set"}.` : null,
+    byRate,
+  };
+}
+
+const mean = (xs) => (xs.length ? xs.reduce((s, x) => s + x, 0) / xs.length : NaN);
+
+/** Mean absolute count error (%) per position and overall, per rate: {rate: {position: {n, mae}, overall}}. */
+export function summarize(rows, rates = [60, 0]) {
+  const out = {};
+  for (const hz of rates) {
+    const key = hz || "native";
+    const scored = rows.filter((r) => r.byRate[key]?.errorPct !== null && r.byRate[key]);
+    const positions = {};
+    for (const r of scored) (positions[r.position] ??= []).push(Math.abs(r.byRate[key].errorPct));
+    out[key] = {
+      positions: Object.fromEntries(Object.entries(positions).map(([p, e]) => [p, { n: e.length, mae: mean(e) }])),
+      overall: { n: scored.length, mae: mean(scored.map((r) => Math.abs(r.byRate[key].errorPct))) },
+      outsidePerFile: mean(scored.map((r) => r.byRate[key].outside ?? 0)),
+    };
+  }
+  return out;
+}
+
+export function printReport(rows, rates, print = console.log) {
+  const keys = rates.map((hz) => hz || "native");
+  const f = (x, d = 2) => (Number.isFinite(x) ? x.toFixed(d) : "-");
+  print(`${"file".padEnd(42)} ${"position".padEnd(18)} ${"true".padStart(5)} ${keys.map((k) => `${`det@${k}`.padStart(10)} ${"err%".padStart(6)}`).join(" ")}  flicker`);
+  for (const r of rows) {
+    const cells = keys.map((k) => `${String(r.byRate[k].detected).padStart(10)} ${f(r.byRate[k].errorPct).padStart(6)}`).join(" ");
+    print(`${basename(r.file).padEnd(42)} ${r.position.padEnd(18)} ${String(r.truth ?? "-").padStart(5)} ${cells}  ${r.flicker}`);
+  }
+  const s = summarize(rows, rates);
+  print("\nmean absolute count error, % (files)");
+  const positions = [...new Set(rows.map((r) => r.position))];
+  for (const p of positions) print(`  ${p.padEnd(20)} ${keys.map((k) => `${k}: ${f(s[k].positions[p]?.mae)}`.padEnd(16)).join(" ")} (${s[keys[0]].positions[p]?.n ?? 0})`);
+  print(`  ${"overall".padEnd(20)} ${keys.map((k) => `${k}: ${f(s[k].overall.mae)}`.padEnd(16)).join(" ")} (${s[keys[0]].overall.n})`);
+  print(`  steps outside the true walking span, per file: ${keys.map((k) => `${k}: ${f(s[k].outsidePerFile, 1)}`).join(", ")}`);
+  print("  flicker = true-step intervals under 0.3 s (foot-switch bounce: the truth counts some steps twice)");
+  const attributions = [...new Set(rows.map((r) => r.attribution).filter(Boolean))];
+  if (attributions.length) print(`\nData: ${attributions.join("\n      ")}\n      (converted to DeviceMotion logs: see each file's header, "changes")`);
+}
