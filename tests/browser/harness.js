@@ -3,7 +3,7 @@
 
 import { createServer } from "node:http";
 import { spawnSync } from "node:child_process";
-import { existsSync, mkdtempSync, readFileSync, statSync } from "node:fs";
+import { existsSync, mkdtempSync, readdirSync, readFileSync, statSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { dirname, extname, join, normalize, sep } from "node:path";
 import { fileURLToPath } from "node:url";
@@ -29,13 +29,22 @@ export function skipReason() {
   return null;
 }
 
-let built = false;
-/** Builds dist/ unless PANOWALK_SKIP_BUILD=1 (npm test builds it before node --test). */
+function newest(dir) {
+  let t = 0;
+  for (const e of readdirSync(dir, { withFileTypes: true })) {
+    const f = join(dir, e.name);
+    t = Math.max(t, e.isDirectory() ? newest(f) : statSync(f).mtimeMs);
+  }
+  return t;
+}
+
+/** Builds dist/ when it is missing or older than the app's sources (npm test builds it first). */
 export function buildOnce() {
-  if (built || process.env.PANOWALK_SKIP_BUILD === "1") return;
+  const index = join(DIST, "index.html");
+  const sources = [join(ROOT, "web"), join(ROOT, "wasm-core/pkg"), join(ROOT, "public")].filter(existsSync);
+  if (existsSync(index) && statSync(index).mtimeMs >= Math.max(...sources.map(newest), statSync(join(ROOT, "vite.config.js")).mtimeMs)) return;
   const r = spawnSync("npx", ["vite", "build", "--logLevel", "warn"], { cwd: ROOT, stdio: "inherit" });
   if (r.status !== 0) throw new Error("vite build failed");
-  built = true;
 }
 
 const TYPES = {
