@@ -12,15 +12,15 @@ const DIR = new URL("../../shared/datasets/tyrex/", import.meta.url).pathname;
 
 // file: [drift RMSE bound, inclination RMSE bound] in degrees, about 1.2× the measured values.
 const BOUNDS = {
-  Guillaume_iPhone5_NoDist_Swinging: [24, 4.5],
-  "Thibaud_Nexus5_Dist_Texting-uncal": [40, 2.0],
+  Guillaume_iPhone5_NoDist_Swinging: [20, 4.0],
+  "Thibaud_Nexus5_Dist_Texting-uncal": [40, 1.9],
   Thibaud_Nexus5_Dist_Texting: [4.5, 1.3],
-  "Thibaud_Nexus5_NoDist_AR-uncal": [14.5, 3.1],
+  "Thibaud_Nexus5_NoDist_AR-uncal": [10.5, 1.9],
   Thibaud_Nexus5_NoDist_AR: [4.0, 1.8],
-  "Thibaud_Nexus5_NoDist_FrontPocket-uncal": [29.5, 6.7],
-  Thibaud_Nexus5_NoDist_FrontPocket: [4.5, 1.6],
+  "Thibaud_Nexus5_NoDist_FrontPocket-uncal": [30.5, 5.8],
+  Thibaud_Nexus5_NoDist_FrontPocket: [4.5, 1.7],
   Thibaud_iPhone4S_Dist_AR: [71, 1.6],
-  Thibaud_iPhone5_NoDist_Phoning: [13.7, 4.3],
+  Thibaud_iPhone5_NoDist_Phoning: [13, 3.0],
 };
 
 const have = existsSync(DIR);
