@@ -3,7 +3,7 @@
 import { readFileSync } from "node:fs";
 import { parseArgs } from "node:util";
 import { UsageError } from "../cli-options.js";
-import { SCENARIOS, writeSimulation } from "../simulate/index.js";
+import { SCENARIOS, prepare, writePrepared } from "../simulate/index.js";
 
 export const usage =
   "simulate <still|turn|seed-360|look-around|walk> [--seed N] [--rate 60] [--minutes M] [--flavour android|ios|firefox] [--sensor study|calibrated|ideal] [--errors JSON|file] [--no-quantize] [--axis x|y|z] [--turn-rate deg/s] [--degrees D] [--turns N] [--hold table|hand] [--orientation portrait|landscape|both] [--path \"N 6 steps, E 4 steps\"|file.json] [--cadence steps/s] --out <log>";
@@ -52,10 +52,10 @@ export async function run(args) {
   set("hold", values.hold);
   set("orientation", values.orientation);
   set("cadence_hz", number(values, "cadence"));
-  if (values.path !== undefined) set("path", values.path.endsWith(".json") ? jsonArg(values.path) : values.path);
-  let summary;
+  let sim;
   try {
-    summary = await writeSimulation(values.out, {
+    if (values.path !== undefined) set("path", values.path.endsWith(".json") ? jsonArg(values.path) : values.path);
+    sim = prepare({
       scenario,
       seed: number(values, "seed", { integer: true }),
       rate_hz: number(values, "rate"),
@@ -67,9 +67,10 @@ export async function run(args) {
       scenarioOptions,
     });
   } catch (e) {
-    if (e instanceof SyntaxError || /^(unknown|bad|seed|rate|leg|empty|--|cadence|seed-360)/.test(e.message)) throw new UsageError(e.message);
-    throw e;
+    if (e instanceof UsageError || e.code === "ENOENT") throw e;
+    throw new UsageError(e.message); // every failure before writing is a bad option
   }
+  const summary = await writePrepared(values.out, sim);
   console.error(
     `${values.out}: ${scenario}, ${summary.duration_s.toFixed(1)} s, ${summary.motionEvents} motion events` +
       `${summary.steps ? `, ${summary.steps} steps` : ""}${summary.screens ? `, ${summary.screens} screen changes` : ""} (seed ${summary.header.simulation.seed}, ${values.flavour})`,

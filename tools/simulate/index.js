@@ -132,7 +132,11 @@ export function logLines(rec) {
  * (for tests that want the true bias). Returns {header, motionEvents, steps, screens, duration_s}.
  */
 export async function writeSimulation(path, options, { onRecord } = {}) {
-  const sim = prepare(options);
+  return writePrepared(path, prepare(options), { onRecord });
+}
+
+/** As `writeSimulation`, for a simulation from `prepare` (whose options are then known to be valid). */
+export async function writePrepared(path, sim, { onRecord } = {}) {
   const w = logWriter(path);
   w.write(sim.header);
   const counts = { motion: 0, step: 0, screen: 0 };

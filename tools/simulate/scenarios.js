@@ -21,7 +21,7 @@ const AXES = { x: X, y: Y, z: Z };
  * Hand tremor (8–12 Hz) and slow hand drift (0.1–0.6 Hz) about the three device axes, as chain
  * links, optionally gated by `gate` (a 0..1 track) so that the hand is exactly still outside it.
  */
-function handLinks(rng, { tremor_deg = 0.01, drift_deg = 0.3, gate = null } = {}) {
+function handLinks(rng, { tremor_deg = 0.005, drift_deg = 0.2, gate = null } = {}) {
   return [X, Y, Z].map((axis) => {
     let a = sum(wobble(rng, tremor_deg * DEG, 8, 12), wobble(rng, drift_deg * DEG, 0.1, 0.6));
     if (gate) a = product(gate, a);
@@ -172,7 +172,7 @@ export function lookAround({ minutes, orientation = "both", start_s = 3 } = {}, 
   while (t < duration_s - 6) {
     t += rng.range(0.4, 2.5);
     const r = rng.uniform();
-    if (orientation === "both" && r < 0.1) {
+    if (orientation === "both" && (r < 0.1 || (counts.screen === 0 && t > duration_s / 2))) {
       t = rotateScreen(t);
     } else if (r < 0.75) {
       const delta = rng.pick([-1, 1]) * rng.range(30, 180);

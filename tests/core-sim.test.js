@@ -1,0 +1,114 @@
+// The WASM core on simulated logs with known truth: bias convergence on a still phone, a sane
+// attitude and rest flag while looking around, and the iOS accelerometer sign.
+
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { mkdtempSync, rmSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { writeSimulation } from "../tools/simulate/index.js";
+import { replayLog } from "../tools/replay.js";
+import { evaluate } from "../tools/eval.js";
+import { FLAG_REST } from "../tools/core.js";
+import { Quaternion } from "three";
+
+const DEG = Math.PI / 180;
+const dir = mkdtempSync(join(tmpdir(), "panowalk-coresim-"));
+test.after(() => rmSync(dir, { recursive: true, force: true }));
+
+const estQ = (r, i) => new Quaternion(r.estimates[i * r.stride + 1], r.estimates[i * r.stride + 2], r.estimates[i * r.stride + 3], r.estimates[i * r.stride]);
+
+test("still phone on a table (study errors, 5 min): seed and fused bias estimates converge to the simulated bias", async () => {
+  const file = join(dir, "still.jsonl");
+  const bias = new Map();
+  await writeSimulation(file, { scenario: "still", seed: 1, minutes: 5 }, { onRecord: (r) => r.type === "motion" && bias.set(r.t, r.bias_rad_s) });
+  const worst = {};
+  const final = {};
+  for (const method of ["static", "seed", "fused"]) {
+    const r = await replayLog(file, { method });
+    let w = 0;
+    let err = 0;
+    for (let i = 0; i < r.times.length; i++) {
+      const b = bias.get(r.times[i]);
+      err = Math.hypot(...[0, 1, 2].map((k) => r.estimates[i * r.stride + 4 + k] - b[k])) / DEG;
+      if (r.times[i] - r.times[0] > 30) w = Math.max(w, err);
+    }
+    worst[method] = w;
+    final[method] = err;
+  }
+  const b0 = Math.hypot(...bias.values().next().value) / DEG;
+  console.log(`still 5 min: true bias ${b0.toFixed(2)} deg/s; bias error after 30 s (worst / at the end), deg/s:`, Object.entries(worst).map(([m, w]) => `${m} ${w.toFixed(3)} / ${final[m].toFixed(3)}`).join(", "));
+  // Measured: fused 0.014 / 0.009, seed ≈ 0.25 / 0.14 (the seed's Kalman filter lets the estimate
+  // wander by more than the quantisation); static's offset goes stale as the bias warms up.
+  assert.ok(worst.fused < 0.05, `fused ${worst.fused}`);
+  assert.ok(worst.seed < 0.4 && worst.seed < b0 / 8, `seed ${worst.seed}`);
+  assert.ok(final.static > 2 * final.fused, `static ${final.static} vs fused ${final.fused}`);
+});
+
+test("look-around (2 min, android and iOS): no rest flag while turning, attitude within bounds", async () => {
+  for (const flavour of ["android", "ios"]) {
+    const file = join(dir, `look-${flavour}.jsonl`);
+    const rate = new Map();
+    await writeSimulation(file, { scenario: "look-around", seed: 1, minutes: 2, flavour }, { onRecord: (r) => r.type === "motion" && rate.set(r.t, Math.hypot(...r.rate_rad_s) / DEG) });
+    const r = await replayLog(file, { method: "fused" });
+    assert.equal(r.accelSign, flavour === "ios" ? -1 : 1);
+    let moving = 0;
+    let restWhileMoving = 0;
+    for (let i = 0; i < r.times.length; i++) {
+      if (rate.get(r.times[i]) < 10) continue;
+      moving++;
+      if (r.estimates[i * r.stride + 7] & FLAG_REST) restWhileMoving++;
+    }
+    const e = evaluate(r);
+    console.log(`look-around ${flavour}: rest while turning > 10 deg/s ${restWhileMoving}/${moving}; fused drift rmse ${e.driftRmse.toFixed(2)}°, max ${e.driftMax.toFixed(2)}°, inclination rmse ${e.inclinationRmse.toFixed(2)}°`);
+    assert.ok(moving > 1000);
+    assert.equal(restWhileMoving, 0);
+    assert.ok(e.inclinationRmse < 2.5, `inclination ${e.inclinationRmse}`);
+    assert.ok(e.driftMax < 15, `drift ${e.driftMax}`);
+  }
+});
+
+// Known core issue (todo until fixed in wasm-core): when the sign flips to −1 after 0.5 s, the rest
+// detector has low-passed the inverted readings, so it sees a 2 g jump and reports motion for ≈ 3 s;
+// the still start is lost, the bias is not learnt there and the fused attitude differs (≈ 30° here).
+test("iOS flavour replays to the Android attitude once the core has decided the accelerometer sign", { todo: "core: reset rest detection when the accelerometer sign flips" }, async () => {
+  const res = {};
+  for (const flavour of ["android", "ios"]) {
+    const file = join(dir, `walk-${flavour}.jsonl`);
+    await writeSimulation(file, { scenario: "walk", seed: 2, flavour, quantize: true, scenarioOptions: { path: "N 8 steps, E 6 steps" } });
+    res[flavour] = await replayLog(file, { method: "fused" });
+  }
+  const a = res.android;
+  const i = res.ios;
+  assert.equal(a.accelSign, 1);
+  assert.equal(i.accelSign, -1);
+  assert.deepEqual(Array.from(a.times), Array.from(i.times));
+  let worst = 0;
+  for (let k = 0; k < a.times.length; k++) {
+    if (a.times[k] - a.times[0] < 3) continue;
+    worst = Math.max(worst, estQ(a, k).angleTo(estQ(i, k)) / DEG);
+  }
+  console.log(`walk android vs ios (fused): largest attitude difference after 3 s ${worst.toFixed(3)}°`);
+  assert.ok(worst < 1, `${worst}°`);
+});
+
+// Known core issue (todo until fixed in wasm-core/src/rest.rs): rest = "gyro close to its own
+// low-passed value", so a turn at constant rate about the vertical (accelerometer unchanged) looks
+// still after ≈ 1.5 s; seed and fused then take the turn rate for bias (≈ 90° of drift per turn here).
+test("a constant-rate turn about the vertical is not rest, and seed/fused follow it", { todo: "core: rest detection accepts a constant rate as still" }, async () => {
+  const file = join(dir, "turn-z.jsonl");
+  await writeSimulation(file, { scenario: "turn", seed: 1, sensor: "calibrated", scenarioOptions: { axis: "z", rate_deg_s: 90, degrees: 720, turns: 2 } });
+  for (const method of ["seed", "fused"]) {
+    const r = await replayLog(file, { method });
+    const sim = r.header.simulation;
+    let rest = 0;
+    for (let i = 0; i < r.times.length; i++) {
+      const t = r.times[i] - sim.t0_s;
+      if (sim.turns.some((x) => t > x.start_s + 0.5 && t < x.end_s - 0.5) && r.estimates[i * r.stride + 7] & FLAG_REST) rest++;
+    }
+    const e = evaluate(r);
+    console.log(`turn z 2 × 720° at 90 deg/s, ${method}: ${rest} samples at rest while turning, drift max ${e.driftMax.toFixed(1)}°`);
+    assert.equal(rest, 0);
+    assert.ok(e.driftMax < 5, `${method} drift ${e.driftMax}°`);
+  }
+});
