@@ -211,16 +211,16 @@ test("error model: turn-on bias, warm-up drift over an hour, raw Allan bias coef
   }
   const W = 120 * 60;
   const coeff = (min, axis) => biasCoefficient(raw[axis].slice(min * 3600, min * 3600 + W), 1 / 60);
-  const wHour = 1 - 2 * Math.exp(-3600 / g.warmupTau_s); // 1 − (1 + u)e^−u at u = 6
+  const u = 3600 / g.warmupTau_s;
+  const wHour = 1 - (1 + u) * Math.exp(-u); // warm-up state after an hour
   for (let axis = 0; axis < 3; axis++) {
     assert.ok(Math.abs(bias[0][axis] - g.turnOnBias_deg_s[axis]) < 0.01, `turn-on bias ${bias[0][axis]}`);
     const drift = bias[3600][axis] - bias[0][axis];
-    assert.ok(Math.abs(drift - g.warmupDrift_deg_s[axis] * (1 - 7 * Math.exp(-6))) < 0.15, `axis ${axis}: drift ${drift} deg/s in an hour`);
+    assert.ok(Math.abs(drift - g.warmupDrift_deg_s[axis] * wHour) < 0.15, `axis ${axis}: drift ${drift} deg/s in an hour`);
     const c0 = coeff(0, axis);
     const c60 = coeff(60, axis);
     assert.ok(c60 > 3 * c0, `axis ${axis}: Allan bias coefficient ${c0} → ${c60} deg/s`);
   }
-  void wHour;
 });
 
 test("walk: step lines at the heel strikes of the requested path, the phone's back faces each leg's bearing", async () => {
@@ -333,5 +333,49 @@ test("the committed simulated fixtures are what the simulator makes today (regen
     await writeSimulation(fresh, opts);
     const committed = gunzipSync(readFileSync(new URL(`./fixtures/${name}`, import.meta.url))).toString("utf8");
     assert.equal(committed, readFileSync(fresh, "utf8"), `${name} differs from a fresh simulation`);
+  }
+});
+
+test("protocol360: measured angle and signed error of a turn from the attitude before and after", async () => {
+  const { protocol360, turnError } = await import("../tools/protocol360.js");
+  const X = new Vector3(1, 0, 0);
+  const q0 = new Quaternion().setFromAxisAngle(new Vector3(0.3, 0.5, 0.8).normalize(), 0.7);
+  // An estimate that turned 2° too far about x (and 0.5° about z): 362° measured.
+  const after = q0.clone().multiply(new Quaternion().setFromAxisAngle(X, 2 * DEG)).multiply(new Quaternion().setFromAxisAngle(new Vector3(0, 0, 1), 0.5 * DEG));
+  const e = turnError(q0, after, X);
+  assert.ok(Math.abs(e.signed_deg - 2) < 0.01 && Math.abs(e.angle_deg - Math.hypot(2, 0.5)) < 0.01, JSON.stringify(e));
+  // Through a replay-shaped object: times, estimates (stride 8), truth, turns.
+  const times = [0, 1, 2, 3, 4, 5];
+  const est = [q0, q0, q0, after, after, after];
+  const estimates = new Float64Array(times.length * 8);
+  est.forEach((q, i) => estimates.set([q.w, q.x, q.y, q.z], i * 8));
+  const truth = times.map((t) => ({ t, q: [q0.w, q0.x, q0.y, q0.z] }));
+  const turns = [{ rep: 1, axis: "x", start_s: 2, end_s: 2.5, degrees: 360 }];
+  const p = protocol360({ times, estimates, stride: 8, truth, header: {} }, { turns, t0_s: 0, margin_s: 0.5 });
+  assert.equal(p.turns.length, 1);
+  assert.ok(Math.abs(p.turns[0].measured_deg - 362) < 0.01, JSON.stringify(p.turns[0]));
+  assert.ok(Math.abs(p.mean.x.abs_signed_deg - 2) < 0.01);
+  // The truth's own residual (hand not back where it started) is not counted as an error.
+  const truth2 = times.map((t, i) => ({ t, q: [est[i].w, est[i].x, est[i].y, est[i].z] }));
+  const p2 = protocol360({ times, estimates, stride: 8, truth: truth2, header: {} }, { turns, t0_s: 0 });
+  assert.ok(p2.turns[0].angle_deg < 1e-6);
+});
+
+test("panowalk simulate: writes a log; bad options exit 1 with the reason", async () => {
+  const { spawnSync } = await import("node:child_process");
+  const cli = new URL("../tools/panowalk.js", import.meta.url).pathname;
+  const out = join(dir, "cli.jsonl.gz");
+  const ok = spawnSync(process.execPath, [cli, "simulate", "turn", "--axis", "y", "--turn-rate=-45", "--degrees", "90", "--flavour", "ios", "--seed", "5", "--out", out], { encoding: "utf8" });
+  assert.equal(ok.status, 0, ok.stderr);
+  const log = await readLog(out);
+  assert.equal(log.header.platform, "synthetic");
+  assert.equal(log.header.simulation.seed, 5);
+  assert.deepEqual(log.header.simulation.turns.map((t) => [t.axis, t.degrees]), [["y", -90]]);
+  assert.equal(log.motion.length, log.truth.length);
+  assert.ok(log.motion[0].accelerationIncludingGravity.z < -9, "iOS: screen up reads z ≈ −9.8");
+  for (const bad of [["fly", "--out", out], ["walk", "--path", "N six", "--out", out], ["still", "--errors", '{"gyro":{"bogus":1}}', "--out", out], ["still"]]) {
+    const r = spawnSync(process.execPath, [cli, "simulate", ...bad], { encoding: "utf8" });
+    assert.equal(r.status, 1, `${bad.join(" ")}: ${r.stderr}`);
+    assert.match(r.stderr, /panowalk simulate: /);
   }
 });

@@ -84,7 +84,7 @@ export function turn({ minutes, axis = "z", rate_deg_s = 90, degrees = 360, turn
   for (let i = 0; i < n; i++) {
     const t0 = pause_s + i * each;
     moves.push({ t0, t1: t0 + turnS, ramp_s, rate: rate_deg_s * DEG });
-    list.push({ axis, start_s: t0, end_s: t0 + turnS, degrees: Math.sign(rate_deg_s) * Math.abs(degrees) });
+    list.push({ axis, start_s: Number(t0.toFixed(6)), end_s: Number((t0 + turnS).toFixed(6)), degrees: Math.sign(rate_deg_s) * Math.abs(degrees) });
   }
   const duration_s = Math.max(pause_s + n * each, minutes !== undefined ? minutes * 60 : 0);
   const angle = rateSequence(moves);
