@@ -139,3 +139,57 @@ export async function imageStats(page, png) {
     return { mean, luma: l, std: Math.sqrt(Math.max(0, sq / n - l * l)) };
   }, png.toString("base64"));
 }
+
+/**
+ * Compares a screenshot with the panorama it should show: for each {yaw, pitch} (degrees, camera
+ * looking at panorama yaw `centreYaw` and pitch 0, vertical field of view `fov`), the mean colour
+ * of a small patch on screen and in the equirectangular image. Returns the largest channel differences.
+ */
+export async function compareWithPanorama(page, png, imageUrl, { centreYaw = 0, fov = 75, points }) {
+  return page.evaluate(
+    async ({ b64, imageUrl, centreYaw, fov, points }) => {
+      const load = async (src) => {
+        const img = new Image();
+        img.src = src;
+        await img.decode();
+        return img;
+      };
+      const pixels = (img, w, h) => {
+        const c = new OffscreenCanvas(w, h);
+        const g = c.getContext("2d");
+        g.drawImage(img, 0, 0, w, h);
+        return g.getImageData(0, 0, w, h).data;
+      };
+      const mean = (d, w, h, x0, y0, r) => {
+        const m = [0, 0, 0];
+        let n = 0;
+        for (let y = Math.max(0, Math.round(y0 - r)); y <= Math.min(h - 1, Math.round(y0 + r)); y++)
+          for (let x = Math.round(x0 - r); x <= Math.round(x0 + r); x++) {
+            const xx = ((x % w) + w) % w;
+            const o = (y * w + xx) * 4;
+            m[0] += d[o]; m[1] += d[o + 1]; m[2] += d[o + 2];
+            n++;
+          }
+        return m.map((v) => v / n);
+      };
+      const shot = await load(`data:image/png;base64,${b64}`);
+      const sw = shot.width, sh = shot.height;
+      const sd = pixels(shot, sw, sh);
+      const pano = await load(imageUrl);
+      const pw = 1024, ph = 512;
+      const pd = pixels(pano, pw, ph);
+      const f = sh / 2 / Math.tan(((fov / 2) * Math.PI) / 180);
+      const R = Math.PI / 180;
+      return points.map(({ yaw, pitch }) => {
+        const sx = sw / 2 + f * Math.tan(yaw * R);
+        const sy = sh / 2 - (f * Math.tan(pitch * R)) / Math.cos(yaw * R);
+        const screen = mean(sd, sw, sh, sx, sy, 6);
+        const u = 0.5 + (centreYaw + yaw) / 360;
+        const v = 0.5 - pitch / 180;
+        const image = mean(pd, pw, ph, u * pw, v * ph, 2);
+        return { yaw, pitch, screen, image, diff: Math.max(...screen.map((c, i) => Math.abs(c - image[i]))) };
+      });
+    },
+    { b64: png.toString("base64"), imageUrl, centreYaw, fov, points },
+  );
+}

@@ -349,6 +349,9 @@ async function main() {
     fail(`This browser cannot draw the panorama (WebGL unavailable: ${e.message}).`);
     return;
   }
+  // ?maxTexture=N pretends the GPU takes at most N px (tests the downscaling path on any machine).
+  const cap = Number(params.get("maxTexture"));
+  if (cap >= 256) viewer.maxTextureSize = Math.min(viewer.maxTextureSize, cap);
   try {
     pipeline = new MotionPipeline(params.get("method") ?? DEFAULT_METHOD); // ?method= compares the core's estimators
   } catch (e) {

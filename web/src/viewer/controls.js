@@ -103,7 +103,7 @@ export class DragControls {
   }
 
   onKey(e) {
-    if (e.target instanceof HTMLInputElement || e.target instanceof HTMLButtonElement) return;
+    if (e.target instanceof HTMLInputElement || e.target instanceof HTMLTextAreaElement) return;
     const step = 5 * (Math.PI / 180);
     if (e.key === "ArrowLeft") this.view.dragYaw += step;
     else if (e.key === "ArrowRight") this.view.dragYaw -= step;
