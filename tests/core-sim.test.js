@@ -45,6 +45,30 @@ test("still phone on a table (study errors, 5 min): seed and fused bias estimate
   assert.ok(final.static > 2 * final.fused, `static ${final.static} vs fused ${final.fused}`);
 });
 
+test("phone held still by hand (3 min, tremor and slow hand drift): bias estimates stay near the simulated bias", async () => {
+  const file = join(dir, "still-hand.jsonl");
+  const bias = new Map();
+  await writeSimulation(file, { scenario: "still", seed: 1, minutes: 3, scenarioOptions: { hold: "hand" } }, { onRecord: (r) => r.type === "motion" && bias.set(r.t, r.bias_rad_s) });
+  const mean = {};
+  for (const method of ["static", "seed", "fused"]) {
+    const r = await replayLog(file, { method });
+    let sum = 0;
+    let n = 0;
+    for (let i = 0; i < r.times.length; i++) {
+      if (r.times[i] - r.times[0] < 30) continue;
+      const b = bias.get(r.times[i]);
+      sum += Math.hypot(...[0, 1, 2].map((k) => r.estimates[i * r.stride + 4 + k] - b[k])) / DEG;
+      n++;
+    }
+    mean[method] = sum / n;
+  }
+  console.log("still by hand 3 min: mean bias error after 30 s, deg/s:", Object.entries(mean).map(([m, e]) => `${m} ${e.toFixed(3)}`).join(", "));
+  // Measured (seeds 1–3): fused ≈ 0.17, static 0.14–0.51, seed ≈ 0.9 — the seed filter takes the
+  // slow hand drift (≈ 0.45 deg/s rms, which passes as rest) for bias. True bias 3.2 deg/s.
+  assert.ok(mean.fused < 0.25, `fused ${mean.fused}`);
+  assert.ok(mean.seed < 1.2, `seed ${mean.seed}`);
+});
+
 test("look-around (2 min, android and iOS): no rest flag while turning, attitude within bounds", async () => {
   for (const flavour of ["android", "ios"]) {
     const file = join(dir, `look-${flavour}.jsonl`);
