@@ -411,12 +411,13 @@ impl StepDetector {
             self.pending.remove(0);
         }
         if self.pending.len() == p.confirm_steps && self.regular() {
+            let pending = std::mem::take(&mut self.pending);
             self.in_bout = true;
             self.intervals.clear();
-            for w in self.pending.windows(2) {
+            for w in pending.windows(2) {
                 push_bounded(&mut self.intervals, w[1].t - w[0].t, PERIOD_HISTORY);
             }
-            for c in std::mem::take(&mut self.pending) {
+            for c in pending {
                 self.emit(c);
             }
         }
