@@ -3,6 +3,8 @@
 
 import test from "node:test";
 import assert from "node:assert/strict";
+import { readFile } from "node:fs/promises";
+import { LogReader } from "../../web/src/log.js";
 import { buildOnce, launch, serve, skipReason, waitState } from "./harness.js";
 
 const skip = skipReason();
@@ -75,4 +77,80 @@ test("live sensors: the camera turns by the angle the phone turned", { skip: ski
       await page.close();
     });
   }
+});
+
+test("live sensors: calibration, recenter, gyro off, and the recorder's log", { skip: skip ?? false, timeout: 240_000 }, async (t) => {
+  buildOnce();
+  const server = await serve();
+  const context = await launch({ acceptDownloads: true });
+  t.after(async () => {
+    await context.close();
+    await server.close();
+  });
+  const page = await context.newPage();
+  const cdp = await context.newCDPSession(page);
+  for (const type of ["accelerometer", "linear-acceleration", "gyroscope"]) {
+    await cdp.send("Emulation.setSensorOverrideEnabled", { enabled: true, type, metadata: { available: true } });
+  }
+  const read = (type, reading) => cdp.send("Emulation.setSensorOverrideReadings", { type, reading });
+  const BIAS = [0.02, -0.01, 0.005]; // rad/s, a still phone with a biased gyro
+  await read("accelerometer", xyz([0, 1, 0], G));
+  await read("linear-acceleration", xyz([0, 0, 0]));
+  await read("gyroscope", xyz(BIAS));
+  await page.goto(`${server.url}/`);
+  await waitState(page, (s) => s.ready, null, 60_000);
+  await page.click("#start-button");
+  await waitState(page, (s) => s.source === "live" && s.initialized, null, 30_000);
+  await page.click("#record");
+
+  await page.click("#calibrate");
+  assert.ok(await page.isVisible("#calibration"), "the hold-still panel is shown");
+  const cal = await waitState(page, (s) => s.calibration && s.calibration.progress >= 1 && !s.calibration.active, null, 30_000);
+  assert.match(cal.calibration.text, /Gyro bias found/);
+  for (let i = 0; i < 3; i++) {
+    // Chromium rounds the gyro to 0.1 °/s (PLATFORM.md §1.5).
+    const want = Math.round((BIAS[i] * 180) / Math.PI / 0.1) * 0.1;
+    assert.ok(Math.abs((cal.bias[i] * 180) / Math.PI - want) < 0.06, `bias ${i}: ${(cal.bias[i] * 180) / Math.PI} °/s, want ${want}`);
+  }
+  await page.click("#calibration .calib-close");
+
+  // After calibration a still, biased phone does not drift.
+  const y0 = (await page.evaluate(() => window.panowalk.state())).yaw;
+  await page.waitForTimeout(2000);
+  const y1 = (await page.evaluate(() => window.panowalk.state())).yaw;
+  assert.ok(Math.abs(wrap180(y1 - y0)) < 0.5, `drift after calibration ${wrap180(y1 - y0)}° in 2 s`);
+
+  // Turn, then Recenter: what is in view becomes the scene's forward view (startBearing 0).
+  await read("gyroscope", xyz([BIAS[0], BIAS[1] + 0.6, BIAS[2]]));
+  await page.waitForTimeout(1500);
+  await read("gyroscope", xyz(BIAS));
+  await page.waitForTimeout(400);
+  const turned = await page.evaluate(() => window.panowalk.state());
+  assert.ok(Math.abs(wrap180(turned.viewBearing)) > 20, `turned away from forward (bearing ${turned.viewBearing})`);
+  await page.click("#recenter");
+  const centred = await page.evaluate(() => window.panowalk.state());
+  assert.ok(Math.abs(wrap180(centred.viewBearing)) < 1, `recentred (bearing ${centred.viewBearing})`);
+
+  // Gyro off: the view stays where it is and no longer follows the phone.
+  await page.click("#gyro");
+  const off0 = await page.evaluate(() => window.panowalk.state());
+  assert.equal(off0.gyro, false);
+  assert.ok(Math.abs(wrap180(off0.viewBearing - centred.viewBearing)) < 1, "no jump when the gyro is switched off");
+  await read("gyroscope", xyz([BIAS[0], BIAS[1] + 0.6, BIAS[2]]));
+  await page.waitForTimeout(1000);
+  await read("gyroscope", xyz(BIAS));
+  const off1 = await page.evaluate(() => window.panowalk.state());
+  assert.ok(Math.abs(wrap180(off1.yaw - off0.yaw)) < 0.5, "gyro off: turning the phone does not turn the view");
+
+  const [download] = await Promise.all([page.waitForEvent("download"), page.click("#record")]);
+  assert.match(download.suggestedFilename(), /^panowalk-.*\.jsonl$/);
+  const text = await readFile(await download.path(), "utf8");
+  const reader = new LogReader("recorded");
+  const events = text.trimEnd().split("\n").map((l) => reader.line(l));
+  assert.equal(events[0].type, "header");
+  const motion = events.filter((e) => e?.type === "motion");
+  assert.ok(motion.length > 100, `${motion.length} motion lines`);
+  assert.ok(Math.abs(motion[10].rotationRate.alpha - 1.1) < 0.051, `rotationRate in deg/s (${motion[10].rotationRate.alpha})`);
+  assert.ok(Math.abs(motion[10].accelerationIncludingGravity.y - 9.8) < 0.051);
+  assert.ok(events.some((e) => e?.type === "screen" && e.angle === 0), "the screen angle is recorded");
 });
