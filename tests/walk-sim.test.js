@@ -105,6 +105,6 @@ test("looking around (portrait and landscape, android and ios) gives ≤ 0.5 fal
     falseSteps += r.detected.length;
     assert.deepEqual(nav.switches, [], `${flavour} ${orientation}`);
   }
-  console.log(`# look-around: ${falseSteps} false steps in ${minutes.toFixed(1)} min (${(falseSteps / minutes).toFixed(2)}/min)`);
+  console.log(`look-around: ${falseSteps} false steps in ${minutes.toFixed(1)} min (${(falseSteps / minutes).toFixed(2)}/min)`);
   assert.ok(falseSteps / minutes <= 0.5, `${falseSteps} false steps in ${minutes.toFixed(1)} min`);
 });

@@ -109,7 +109,7 @@ export async function countSteps(file, { rates = [60, 0], params = {} } = {}) {
   const iv = log.truth.slice(1).map((s, i) => s - log.truth[i]);
   return {
     file,
-    position: log.header?.position ?? log.header?.motion ?? "unknown",
+    position: log.header?.position ?? log.header?.motionType ?? "unknown",
     duration: log.t.length ? log.t[log.t.length - 1] - log.t[0] : 0,
     truth,
     flicker: iv.filter((d) => d < 0.3).length,

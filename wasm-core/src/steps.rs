@@ -1,4 +1,5 @@
-//! Step detection from accelerationIncludingGravity, and the heading of travel at each step.
+//! Step detection from accelerationIncludingGravity, and the heading of travel at each step
+//! (docs/STEPS.md).
 //!
 //! Works on |a| (sign- and frame-independent: hand, pocket, bag, armband alike):
 //! 1. |a| is box-averaged onto a fixed grid (`grid_hz`), so 50-400 Hz input with uneven
@@ -8,10 +9,12 @@
 //!    spaced by at least a fraction of the current step period, are step candidates. A candidate
 //!    becomes final once no larger peak follows within that spacing.
 //! 4. Steps are only reported inside a walking bout: `confirm_steps` regular candidates in a row
-//!    open a bout and are all reported then (with their own times); a pause of `max_interval_s`
-//!    ends it. This is what keeps turning, tilting and small shakes from counting.
+//!    open a bout and are all reported then (with their own times). Inside a bout a gap of about
+//!    two periods counts one missed weak step; a longer pause ends the bout. This is what keeps
+//!    turning, tilting and small shakes from counting.
 //! Events therefore arrive a little after the step (≈ 0.3 s, or until the bout is confirmed);
-//! `StepEvent::t` is the time of the step itself.
+//! `StepEvent::t` is the time of the step itself. No I/O and no clock; it never panics on NaN,
+//! infinities, huge values or backwards time.
 
 use nalgebra::{UnitQuaternion, Vector3};
 use std::collections::VecDeque;
