@@ -107,12 +107,17 @@ export function parseTour(json, sourceName = "tour.json") {
       scene.links.push({ to: l.to, bearing: wrap360(bearing), distance });
     });
     const sorted = [...scene.links].sort((a, b) => a.bearing - b.bearing);
-    sorted.forEach((a, k) => {
-      const b = sorted[(k + 1) % sorted.length];
-      if (sorted.length > 1 && wrap360(b.bearing - a.bearing) < 2 * DEFAULT_HALF_WIDTH_DEG) {
-        warn(`${where}.links`, `links to "${a.to}" (${a.bearing}°) and "${b.to}" (${b.bearing}°) are less than 90° apart: their regions overlap, the nearer bearing wins`);
-      }
+    const close = sorted.filter((a, k) => {
+      const next = sorted[(k + 1) % sorted.length];
+      return sorted.length > 1 && wrap360(next.bearing - a.bearing) < 2 * DEFAULT_HALF_WIDTH_DEG;
     });
+    if (close.length) {
+      const pairs = close.map((a) => {
+        const b = sorted[(sorted.indexOf(a) + 1) % sorted.length];
+        return `"${a.to}" (${a.bearing}°) and "${b.to}" (${b.bearing}°)`;
+      });
+      warn(`${where}.links`, `${pairs.join(", ")} are less than 90° apart: their regions overlap, the nearer bearing wins`);
+    }
   }
 
   let start = data.start;
