@@ -17,7 +17,6 @@
 //! infinities, huge values or backwards time.
 
 use nalgebra::{UnitQuaternion, Vector3};
-use std::collections::VecDeque;
 
 /// Tuning of [`StepDetector`].
 #[derive(Clone, Copy, Debug)]
@@ -182,11 +181,12 @@ pub struct StepDetector {
     pending: Vec<Candidate>,
     in_bout: bool,
     last_step_t: f64,
-    intervals: VecDeque<f64>,
+    intervals: Recent<f64, PERIOD_HISTORY>,
     /// (time, height) of recent candidate peaks.
-    peaks: VecDeque<(f64, f64)>,
+    peaks: Recent<(f64, f64), PEAK_HISTORY>,
     heading: Option<f64>,
-    events: VecDeque<StepEvent>,
+    /// Reported steps not yet handed out (a few; more right after a bout is confirmed).
+    events: Vec<StepEvent>,
     count: u64,
 }
 
@@ -214,10 +214,10 @@ impl StepDetector {
             pending: Vec::new(),
             in_bout: false,
             last_step_t: f64::NEG_INFINITY,
-            intervals: VecDeque::new(),
-            peaks: VecDeque::new(),
+            intervals: Recent::new(0.0),
+            peaks: Recent::new((0.0, 0.0)),
             heading: None,
-            events: VecDeque::new(),
+            events: Vec::new(),
             count: 0,
         }
     }
@@ -251,12 +251,12 @@ impl StepDetector {
                 self.feed(t, a.norm().min(MAX_ACCEL));
             }
         }
-        self.events.pop_front()
+        (!self.events.is_empty()).then(|| self.events.remove(0))
     }
 
     /// The next step not yet returned by `update`.
     pub fn next_event(&mut self) -> Option<StepEvent> {
-        self.events.pop_front()
+        (!self.events.is_empty()).then(|| self.events.remove(0))
     }
 
     /// Forgets the signal (after a gap or on request); the count stays.
@@ -343,11 +343,8 @@ impl StepDetector {
         let swing = y - self.valley;
         // Only recent peaks count, and a median of at least three: one spike cannot hold the
         // threshold up.
-        while self.peaks.front().is_some_and(|&(tp, _)| t - tp > PEAK_MEMORY_S) {
-            self.peaks.pop_front();
-        }
-        let heights: VecDeque<f64> = self.peaks.iter().map(|&(_, y)| y).collect();
-        let typical = if heights.len() >= 3 { median(&heights).unwrap_or(0.0) } else { 0.0 };
+        self.peaks.retain(|&(tp, _)| t - tp <= PEAK_MEMORY_S);
+        let typical = if self.peaks.len() >= 3 { median(self.peaks.iter().map(|&(_, y)| y)).unwrap_or(0.0) } else { 0.0 };
         let threshold = p.min_peak_m_s2.max(p.rel_peak * typical);
         if y < threshold || swing < p.min_swing_m_s2 {
             return;
@@ -380,14 +377,11 @@ impl StepDetector {
 
     /// Current step period, s (0.5 before any bout).
     fn period(&self) -> f64 {
-        median(&self.intervals).unwrap_or(0.5)
+        median(self.intervals.iter().cloned()).unwrap_or(0.5)
     }
 
     fn on_candidate(&mut self, c: Candidate) {
-        self.peaks.push_back((c.t, c.peak));
-        while self.peaks.len() > PEAK_HISTORY {
-            self.peaks.pop_front();
-        }
+        self.peaks.push((c.t, c.peak));
         let p = self.params;
         if self.in_bout {
             let dt = c.t - self.last_step_t;
@@ -398,7 +392,7 @@ impl StepDetector {
                     // Filled steps stay out of the period estimate: no feedback.
                     self.emit(Candidate { t: self.last_step_t + 0.5 * dt, ..c });
                 } else {
-                    push_bounded(&mut self.intervals, dt, PERIOD_HISTORY);
+                    self.intervals.push(dt);
                 }
                 self.emit(c);
                 return;
@@ -418,7 +412,7 @@ impl StepDetector {
             self.in_bout = true;
             self.intervals.clear();
             for w in pending.windows(2) {
-                push_bounded(&mut self.intervals, w[1].t - w[0].t, PERIOD_HISTORY);
+                self.intervals.push(w[1].t - w[0].t);
             }
             for c in pending {
                 self.emit(c);
@@ -446,25 +440,73 @@ impl StepDetector {
     fn emit(&mut self, c: Candidate) {
         self.last_step_t = c.t;
         self.count += 1;
-        self.events.push_back(StepEvent { t: c.t, cadence_spm: 60.0 / self.period(), heading_deg: c.heading });
+        self.events.push(StepEvent { t: c.t, cadence_spm: 60.0 / self.period(), heading_deg: c.heading });
     }
 }
 
-fn push_bounded(v: &mut VecDeque<f64>, x: f64, n: usize) {
-    v.push_back(x);
-    while v.len() > n {
-        v.pop_front();
+/// The last `N` values, oldest first (a fixed array: smaller WASM than `VecDeque`).
+#[derive(Clone, Copy, Debug)]
+struct Recent<T: Copy, const N: usize> {
+    v: [T; N],
+    n: usize,
+}
+
+impl<T: Copy, const N: usize> Recent<T, N> {
+    fn new(fill: T) -> Self {
+        Recent { v: [fill; N], n: 0 }
+    }
+
+    fn push(&mut self, x: T) {
+        if self.n == N {
+            self.v.copy_within(1.., 0);
+            self.n -= 1;
+        }
+        self.v[self.n] = x;
+        self.n += 1;
+    }
+
+    fn retain(&mut self, keep: impl Fn(&T) -> bool) {
+        let mut k = 0;
+        for i in 0..self.n {
+            if keep(&self.v[i]) {
+                self.v[k] = self.v[i];
+                k += 1;
+            }
+        }
+        self.n = k;
+    }
+
+    fn clear(&mut self) {
+        self.n = 0;
+    }
+
+    fn len(&self) -> usize {
+        self.n
+    }
+
+    fn iter(&self) -> impl Iterator<Item = &T> {
+        self.v[..self.n].iter()
     }
 }
 
-fn median(v: &VecDeque<f64>) -> Option<f64> {
-    if v.is_empty() {
-        return None;
+/// Median of up to 8 values (insertion sort on the stack: `sort_by` costs KiBs of WASM).
+fn median(values: impl Iterator<Item = f64>) -> Option<f64> {
+    let mut s = [0.0f64; 8];
+    let mut n = 0;
+    for v in values.take(s.len()) {
+        let mut i = n;
+        while i > 0 && s[i - 1] > v {
+            s[i] = s[i - 1];
+            i -= 1;
+        }
+        s[i] = v;
+        n += 1;
     }
-    let mut s: Vec<f64> = v.iter().cloned().collect();
-    s.sort_by(|a, b| a.total_cmp(b));
-    let n = s.len();
-    Some(if n % 2 == 1 { s[n / 2] } else { 0.5 * (s[n / 2 - 1] + s[n / 2]) })
+    match n {
+        0 => None,
+        _ if n % 2 == 1 => Some(s[n / 2]),
+        _ => Some(0.5 * (s[n / 2 - 1] + s[n / 2])),
+    }
 }
 
 #[cfg(test)]

@@ -30,11 +30,12 @@ impl StepCounter {
     }
 
     /// Sets one `StepParams` field by its Rust name (e.g. "confirm_steps") and starts afresh.
+    /// (Errors avoid `format!` of floats and `{:?}`: they cost ~20 KiB of WASM.)
     #[wasm_bindgen(js_name = setParam)]
     pub fn set_param(&mut self, name: &str, value: f64) -> Result<(), JsError> {
         let p = &mut self.params;
         if !value.is_finite() {
-            return Err(JsError::new(&format!("{name}: {value} is not a finite number")));
+            return Err(JsError::new("step parameter values must be finite numbers"));
         }
         match name {
             "grid_hz" => p.grid_hz = value,
@@ -52,7 +53,7 @@ impl StepCounter {
             "fill_ratio" => p.fill_ratio = value,
             "end_ratio" => p.end_ratio = value,
             "max_gap_s" => p.max_gap_s = value,
-            _ => return Err(JsError::new(&format!("unknown step parameter {name:?}"))),
+            _ => return Err(JsError::new(&["unknown step parameter ", name].concat())),
         }
         self.inner = StepDetector::new(self.params);
         Ok(())
