@@ -15,7 +15,7 @@ const G = 9.8;
 // Poses: the screen angle and which device axis points up (PLATFORM.md §3.1: angle 90 = top edge left,
 // so device +x points up; angle 270 = top edge right, device −x up).
 const POSES = [
-  { name: "portrait", angle: 0, type: "portraitPrimary", w: 400, h: 800, up: [0, 1, 0], query: "?method=fused", todo: "the fused bias estimator takes a steady turn for bias (reported to the core)" },
+  { name: "portrait", angle: 0, type: "portraitPrimary", w: 400, h: 800, up: [0, 1, 0], query: "?method=static" },
   { name: "portrait", angle: 0, type: "portraitPrimary", w: 400, h: 800, up: [0, 1, 0] },
   { name: "landscape, top edge left (90)", angle: 90, type: "landscapePrimary", w: 800, h: 400, up: [1, 0, 0] },
   { name: "landscape, top edge right (270)", angle: 270, type: "landscapeSecondary", w: 800, h: 400, up: [-1, 0, 0] },
@@ -27,13 +27,13 @@ const xyz = ([x, y, z], k = 1) => ({ xyz: { x: x * k, y: y * k, z: z * k } });
 test("live sensors: the camera turns by the angle the phone turned", { skip: skip ?? false, timeout: 240_000 }, async (t) => {
   buildOnce();
   const server = await serve();
-  const context = await launch();
+  const context = await launch({ viewport: null }); // our own device metrics below, not Playwright's
   t.after(async () => {
     await context.close();
     await server.close();
   });
   for (const pose of POSES) {
-    await t.test(`${pose.name}${pose.query ?? ""}`, { todo: pose.todo ?? false }, async () => {
+    await t.test(`${pose.name}${pose.query ?? ""}`, async (st) => {
       const page = await context.newPage();
       const cdp = await context.newCDPSession(page);
       await cdp.send("Emulation.setDeviceMetricsOverride", {
@@ -57,9 +57,22 @@ test("live sensors: the camera turns by the angle the phone turned", { skip: ski
       const before = await waitState(page, (s) => s.source === "live" && s.initialized && s.samples > 60, null, 30_000);
       assert.equal(before.screenAngle, pose.angle, "screen angle seen by the app");
       assert.ok(Math.abs(before.pitch) < 3 && Math.abs(before.roll) < 3, `upright phone looks at the horizon (pitch ${before.pitch}, roll ${before.roll})`);
-      const n0 = before.samples;
 
-      // Headless SwiftShader renders slowly and the 60 Hz pump runs on the main thread, so expect fewer events.
+      // The events the page really got, integrated on their own timestamps (trapezoid): headless
+      // SwiftShader renders slowly and the 60 Hz pump runs on the main thread, so events come late
+      // and irregular, and wall-clock time × rate is only good to a few degrees.
+      await page.evaluate((up) => {
+        window.__turn = { deg: 0, last: null, n: 0 };
+        addEventListener("devicemotion", (e) => {
+          const r = e.rotationRate;
+          if (!r || r.alpha === null) return;
+          const w = up[0] * r.alpha + up[1] * r.beta + up[2] * r.gamma; // deg/s about the vertical
+          const tr = window.__turn;
+          if (tr.last) tr.deg += ((w + tr.last.w) / 2) * ((e.timeStamp - tr.last.t) / 1000);
+          tr.last = { t: e.timeStamp, w };
+          tr.n++;
+        });
+      }, pose.up);
       // Turn left (counter-clockwise from above) about the vertical for SECONDS.
       await read("gyroscope", xyz(pose.up, RATE));
       const t0 = Date.now();
@@ -68,11 +81,15 @@ test("live sensors: the camera turns by the angle the phone turned", { skip: ski
       const held = (Date.now() - t0) / 1000;
       await page.waitForTimeout(600);
       const after = await page.evaluate(() => window.panowalk.state());
+      const delivered = await page.evaluate(() => window.__turn);
 
       const turned = wrap180(after.yaw - before.yaw);
-      const expected = -((RATE * held * 180) / Math.PI); // view yaw is positive to the right
-      assert.ok(after.samples - n0 > 15 * SECONDS, `devicemotion kept flowing (${after.samples - n0} samples)`);
-      assert.ok(Math.abs(turned - expected) <= 2, `turned ${turned.toFixed(2)}°, expected ${expected.toFixed(2)}° (±2°)`);
+      const commanded = (RATE * held * 180) / Math.PI;
+      assert.ok(delivered.n > 15 * SECONDS, `devicemotion kept flowing (${delivered.n} events)`);
+      assert.ok(Math.abs(delivered.deg - commanded) < 5, `the browser delivered ${delivered.deg.toFixed(2)}° of ${commanded.toFixed(2)}° commanded`);
+      st.diagnostic(`view turned ${turned.toFixed(2)}°, events ${(-delivered.deg).toFixed(2)}°, commanded ${(-commanded).toFixed(2)}°`);
+      // View yaw is positive to the right, so a left turn is negative.
+      assert.ok(Math.abs(turned + delivered.deg) <= 2, `turned ${turned.toFixed(2)}°, expected ${(-delivered.deg).toFixed(2)}° (±2°)`);
       assert.ok(Math.abs(after.pitch) < 2 && Math.abs(after.roll) < 2, `still level after the turn (pitch ${after.pitch}, roll ${after.roll})`);
       await page.close();
     });

@@ -332,7 +332,7 @@ function frame(now) {
   }
   viewer.render(camQ, view.fov, now);
   calibration.update();
-  hud.update(now, state());
+  hud.update(now, state); // builds the snapshot only when it redraws
   app.frames++;
 }
 

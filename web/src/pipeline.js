@@ -9,9 +9,9 @@ const MAX_ROWS = 4096; // a replay at high speed can bring many rows per frame
 const RATE_WINDOW = 64;
 export const FLAG_REST = 1;
 export const FLAG_INITIALIZED = 4;
-// "static" until the seed/fused estimators stop taking a steady turn for bias (a 0.5 rad/s turn
-// for 3 s came out 25° short with "fused" in tests/browser/live-sensors.test.js).
-export const DEFAULT_METHOD = "static";
+// "fused": on a simulated walk with the study's gyro bias (3 °/s) "static" drifted 27° in 9 s and
+// "fused" 1.4°; tests/browser/live-sensors.test.js checks that it does not take a steady turn for bias.
+export const DEFAULT_METHOD = "fused";
 
 export class MotionPipeline {
   /** method: the core's bias method ("gyro" | "static" | "seed" | "fused"). */

@@ -24,10 +24,11 @@ export class Hud {
     this.el.hidden = !on;
   }
 
-  /** s: the app state snapshot (see main.js state()). */
-  update(nowMs, s) {
+  /** snapshot: returns the app state (main.js state()); called only when the HUD redraws. */
+  update(nowMs, snapshot) {
     if (!this.visible || nowMs - this.lastMs < INTERVAL_MS) return;
     this.lastMs = nowMs;
+    const s = snapshot();
     const set = (k, v) => {
       const dd = this.rows.get(k);
       if (dd.textContent !== v) dd.textContent = v;

@@ -100,7 +100,7 @@ export class Viewer {
       const pitch = HOTSPOT_PITCH * DEG;
       // Camera yaw positive = to the right of −Z.
       sprite.position.set(r * Math.cos(pitch) * Math.sin(yaw), r * Math.sin(pitch), -r * Math.cos(pitch) * Math.cos(yaw));
-      sprite.scale.set(16, 4, 1);
+      sprite.scale.set(20, 4, 1);
       sprite.userData = h.data;
       this.hotspots.add(sprite);
     }
@@ -161,12 +161,12 @@ export class Viewer {
 /** A link label drawn on a canvas: tour strings are painted as text, never parsed. */
 function labelTexture(text) {
   const c = document.createElement("canvas");
-  c.width = 512;
+  c.width = 640;
   c.height = 128;
   const g = c.getContext("2d");
   g.fillStyle = "rgba(10, 20, 30, 0.72)";
   g.beginPath();
-  g.roundRect(4, 4, 504, 120, 60);
+  g.roundRect(4, 4, 632, 120, 60);
   g.fill();
   g.strokeStyle = "rgba(255, 255, 255, 0.9)";
   g.lineWidth = 6;
@@ -176,8 +176,8 @@ function labelTexture(text) {
   g.textBaseline = "middle";
   g.textAlign = "center";
   let s = `▲ ${text}`;
-  while (g.measureText(s).width > 460 && s.length > 4) s = s.slice(0, -2) + "…";
-  g.fillText(s, 256, 66);
+  while (g.measureText(s).width > 580 && s.length > 4) s = s.slice(0, -2) + "…";
+  g.fillText(s, 320, 66);
   const t = new CanvasTexture(c);
   t.colorSpace = SRGBColorSpace;
   return t;
