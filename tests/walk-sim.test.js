@@ -5,7 +5,7 @@
 
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { mkdtempSync, readFileSync, rmSync } from "node:fs";
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { writeSimulation } from "../tools/simulate/index.js";
@@ -107,4 +107,30 @@ test("looking around (portrait and landscape, android and ios) gives ≤ 0.5 fal
   }
   console.log(`look-around: ${falseSteps} false steps in ${minutes.toFixed(1)} min (${(falseSteps / minutes).toFixed(2)}/min)`);
   assert.ok(falseSteps / minutes <= 0.5, `${falseSteps} false steps in ${minutes.toFixed(1)} min`);
+});
+
+test("panowalk replay writes a step line per detected step and, with --tour, switch lines", async () => {
+  const { path } = await simulate("cli-walk", { scenario: "walk", seed: 7, scenarioOptions: { path: "N 5 steps" } });
+  const tourFile = join(dir, "tour-north.json");
+  const tour = JSON.parse(readFileSync(new URL("fixtures/demo-tour.json", import.meta.url), "utf8"));
+  tour.scenes[0].startBearing = 0;
+  tour.scenes[0].links.push({ to: "north", bearing: 0 });
+  writeFileSync(tourFile, JSON.stringify(tour));
+  const out = join(dir, "cli-walk.out.jsonl");
+  const { replayCommand } = await import("../tools/commands/replay.js");
+  const quiet = console.error;
+  console.error = () => {};
+  try {
+    await replayCommand(path, { method: "fused", headingAid: true, accelSign: 0, out, tour: tourFile });
+  } finally {
+    console.error = quiet;
+  }
+  const lines = readFileSync(out, "utf8").trim().split("\n").map((l) => JSON.parse(l));
+  const steps = lines.filter((l) => l.type === "step");
+  const switches = lines.filter((l) => l.type === "switch");
+  assert.equal(steps.length, 5);
+  assert.ok(steps.every((s) => Number.isFinite(s.t) && Number.isFinite(s.heading) && s.reported >= s.t));
+  assert.deepEqual(switches.map((s) => [s.from, s.to]), [["south", "north"]]);
+  assert.equal(switches[0].t, steps[1].t, "the second step of the bout switches");
+  assert.equal(lines[0].start, "south");
 });

@@ -174,7 +174,6 @@ pub struct StepDetector {
     baseline: f64,
     started: bool,
     prev: [f64; 2],
-    prev_t: f64,
     valley: f64,
     // Candidates and bouts.
     candidate: Option<Candidate>,
@@ -208,7 +207,6 @@ impl StepDetector {
             baseline: 0.0,
             started: false,
             prev: [0.0; 2],
-            prev_t: 0.0,
             valley: f64::INFINITY,
             candidate: None,
             pending: Vec::new(),
@@ -324,7 +322,6 @@ impl StepDetector {
         }
         self.valley = self.valley.min(y1);
         self.prev = [y1, y];
-        self.prev_t = t;
         // A candidate is final once nothing larger can replace it.
         if let Some(c) = self.candidate {
             if t - c.t > self.spacing() {
@@ -632,6 +629,30 @@ mod tests {
                 assert!(ev.iter().all(|e| (e.heading_deg.unwrap() - 90.0).abs() < 1e-6));
             }
         }
+    }
+
+    #[test]
+    fn a_weak_step_inside_a_walk_is_filled_in() {
+        // Every 8th step has almost no impact (a soft foot, a turn): one step per long interval.
+        let weak = |t: f64, r: &mut Lcg| {
+            let n = ((t - 2.0) * 1.8).floor() as i64;
+            let k = if n % 8 == 5 { 0.05 } else { 1.0 };
+            Vector3::new(0.1 * r.next(), 9.81 + k * walk_accel(t, 2.0, 32.0, 1.8), 0.1 * r.next())
+        };
+        // 54 steps, 7 of them weak; the last step (weak) has no successor, so it cannot be filled.
+        let with = run(60.0, 36.0, weak, |_| UnitQuaternion::identity());
+        assert!((with.len() as i64 - 53).abs() <= 1, "{} steps", with.len());
+        let mut d = StepDetector::new(StepParams { fill_ratio: 0.0, ..StepParams::default() });
+        let mut rng = Lcg(7);
+        let mut n = 0;
+        for k in 0..(36 * 60) {
+            let t = k as f64 / 60.0;
+            n += d.update(t, Some(&quantize(weak(t, &mut rng))), &UnitQuaternion::identity()).is_some() as i64;
+            while d.next_event().is_some() {
+                n += 1;
+            }
+        }
+        assert!(n <= 48, "without fill the weak steps are missed: {n}");
     }
 
     #[test]
