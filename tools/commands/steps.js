@@ -90,7 +90,12 @@ export function detectSteps(rows, params = {}) {
   }
 }
 
-/** Per-file result: {file, position, truth, flicker, byRate: {60|native: {detected, errorPct, outside}}}. */
+/**
+ * Per-file result: {file, position, truth, flicker, gaps, byRate: {60|native: {detected, errorPct,
+ * outside}}}. `flicker` (true-step intervals under 0.3 s) and `gaps` (intervals of 1.7-2.5 times the
+ * median, i.e. a step the foot switches missed) describe the truth's own noise; they are reported,
+ * never used to score.
+ */
 export async function countSteps(file, { rates = [60, 0], params = {} } = {}) {
   const log = await readStepLog(file);
   const truth = log.trueCount;
@@ -113,11 +118,16 @@ export async function countSteps(file, { rates = [60, 0], params = {} } = {}) {
     duration: log.t.length ? log.t[log.t.length - 1] - log.t[0] : 0,
     truth,
     flicker: iv.filter((d) => d < 0.3).length,
+    gaps: iv.filter((d) => d >= 1.7 * medianOf(iv) && d <= 2.5 * medianOf(iv)).length,
     attribution: log.header?.attribution ? `${log.header.attribution} Licence: ${log.header.license ?? "see the data set"}.` : null,
     byRate,
   };
 }
 
+const medianOf = (xs) => {
+  const s = [...xs].sort((a, b) => a - b);
+  return s.length ? s[s.length >> 1] : NaN;
+};
 const mean = (xs) => (xs.length ? xs.reduce((s, x) => s + x, 0) / xs.length : NaN);
 
 /** Mean absolute count error (%) per position and overall, per rate: {rate: {position: {n, mae}, overall}}. */
@@ -140,10 +150,10 @@ export function summarize(rows, rates = [60, 0]) {
 export function printReport(rows, rates, print = console.log) {
   const keys = rates.map((hz) => hz || "native");
   const f = (x, d = 2) => (Number.isFinite(x) ? x.toFixed(d) : "-");
-  print(`${"file".padEnd(42)} ${"position".padEnd(18)} ${"true".padStart(5)} ${keys.map((k) => `${`det@${k}`.padStart(10)} ${"err%".padStart(6)}`).join(" ")}  flicker`);
+  print(`${"file".padEnd(42)} ${"position".padEnd(18)} ${"true".padStart(5)} ${keys.map((k) => `${`det@${k}`.padStart(10)} ${"err%".padStart(6)}`).join(" ")}  flicker gaps`);
   for (const r of rows) {
     const cells = keys.map((k) => `${String(r.byRate[k].detected).padStart(10)} ${f(r.byRate[k].errorPct).padStart(6)}`).join(" ");
-    print(`${basename(r.file).padEnd(42)} ${r.position.padEnd(18)} ${String(r.truth ?? "-").padStart(5)} ${cells}  ${r.flicker}`);
+    print(`${basename(r.file).padEnd(42)} ${r.position.padEnd(18)} ${String(r.truth ?? "-").padStart(5)} ${cells}  ${String(r.flicker).padStart(7)} ${String(r.gaps).padStart(4)}`);
   }
   const s = summarize(rows, rates);
   print("\nmean absolute count error, % (files)");
@@ -151,7 +161,8 @@ export function printReport(rows, rates, print = console.log) {
   for (const p of positions) print(`  ${p.padEnd(20)} ${keys.map((k) => `${k}: ${f(s[k].positions[p]?.mae)}`.padEnd(16)).join(" ")} (${s[keys[0]].positions[p]?.n ?? 0})`);
   print(`  ${"overall".padEnd(20)} ${keys.map((k) => `${k}: ${f(s[k].overall.mae)}`.padEnd(16)).join(" ")} (${s[keys[0]].overall.n})`);
   print(`  steps outside the true walking span, per file: ${keys.map((k) => `${k}: ${f(s[k].outsidePerFile, 1)}`).join(", ")}`);
-  print("  flicker = true-step intervals under 0.3 s (foot-switch bounce: the truth counts some steps twice)");
+  print("  truth noise: flicker = true-step intervals under 0.3 s (a step counted twice), gaps = intervals of 1.7-2.5 median");
+  print("  (a step the foot switches missed); shown for judging the errors, not used in them");
   const attributions = [...new Set(rows.map((r) => r.attribution).filter(Boolean))];
   if (attributions.length) print(`\nData: ${attributions.join("\n      ")}\n      (converted to DeviceMotion logs: see each file's header, "changes")`);
 }
