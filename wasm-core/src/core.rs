@@ -77,11 +77,15 @@ pub struct MotionCore {
     last_t: Option<f64>,
     calibrate_until: f64,
     heading_ref: Option<(f64, UnitQuaternion<f64>)>,
+    backwards_run: u32,
     counters: Counters,
     latest: Estimate,
 }
 
 impl MotionCore {
+    /// Consecutive samples with an earlier time than the last that restart the timeline.
+    const BACKWARDS_RESTART: u32 = 30;
+
     pub fn new(params: Params) -> Self {
         let estimator = match params.method {
             Method::Gyro => Estimator::Gyro,
@@ -103,6 +107,7 @@ impl MotionCore {
             last_t: None,
             calibrate_until: f64::NEG_INFINITY,
             heading_ref: None,
+            backwards_run: 0,
             counters: Counters::default(),
             latest: Estimate {
                 q: UnitQuaternion::identity(),
@@ -185,8 +190,19 @@ impl MotionCore {
         let t = s.t;
         if !t.is_finite() || self.last_t.is_some_and(|last| t <= last) {
             self.counters.ignored += 1;
+            // A clock that went back for good (one bogus huge timestamp, a restarted recorder):
+            // after a run of such samples, follow the new timeline instead of ignoring it forever.
+            if t.is_finite() && self.last_t.is_some_and(|last| t < last) {
+                self.backwards_run += 1;
+                if self.backwards_run >= Self::BACKWARDS_RESTART {
+                    self.last_t = None;
+                    self.stepper.reset();
+                    self.on_gap(f64::INFINITY);
+                }
+            }
             return &self.latest;
         }
+        self.backwards_run = 0;
         let dt = self.last_t.map_or(0.0, |last| t - last);
         self.last_t = Some(t);
         if dt > self.params.max_gap_s {
@@ -199,7 +215,8 @@ impl MotionCore {
         let calibrating = t <= self.calibrate_until;
         let rest = self.rest.rest() || calibrating;
         if let Some(a) = accel {
-            if !self.initialized {
+            // Start only from a plausible reading: near 1 g, so mostly gravity.
+            if !self.initialized && (4.9..=14.7).contains(&a.norm()) {
                 self.initialize(&a, t);
             }
         }
@@ -242,8 +259,13 @@ impl MotionCore {
             return None;
         }
         if self.sign.update(&a, dt) {
-            // The platform delivers gravity inverted: start the attitude again with the right sign.
+            // The platform delivers gravity inverted: start again with the right sign, and forget
+            // the rest detector's inverted history (it would see a 2 g jump and miss the still start).
             self.initialized = false;
+            self.rest.reset();
+            if let Estimator::Static(s) = &mut self.estimator {
+                s.calibrate(self.params.static_window_s);
+            }
         }
         Some(a * self.sign.sign())
     }
@@ -278,7 +300,7 @@ impl MotionCore {
                 f.correct_tilt(&mut self.q, adv.h, rest);
                 if rest {
                     if let Some(mean) = self.rest.gyro_mean() {
-                        f.correct_rest_bias(&mut self.q, &mean);
+                        f.correct_rest_bias(&mut self.q, &mean, adv.h, calibrating);
                     }
                 }
                 if let Some((t_ref, q_ref)) = self.heading_ref {

@@ -55,8 +55,10 @@ impl AccelSign {
         if !(0.7 * G..=1.3 * G).contains(&norm) || !(dt > 0.0 && dt < 0.5) {
             return false;
         }
-        self.sum += (accel.y + accel.z) * dt;
-        self.weight_s += dt;
+        // Each reading counts for at most 50 ms, so one odd reading after a pause cannot decide.
+        let w = dt.min(0.05);
+        self.sum += (accel.y + accel.z) * w;
+        self.weight_s += w;
         if self.weight_s < Self::EVIDENCE_S {
             return false;
         }

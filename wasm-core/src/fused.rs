@@ -56,8 +56,11 @@ pub struct FusedParams {
     pub tilt_gate: f64,
     /// After this long without an accepted tilt update, the tilt uncertainty is inflated, s.
     pub tilt_recover_s: f64,
-    /// Noise of the at-rest bias measurement, rad/s.
+    /// Noise of the at-rest bias measurement, rad/s; its χ² gate (3 dof); and how long rests
+    /// must keep disagreeing before they count as a large bias, s.
     pub rest_bias_noise: f64,
+    pub rest_gate: f64,
+    pub rest_large_bias_s: f64,
     /// Use the platform's absolute orientation as a heading reference.
     pub heading_aid: bool,
     /// Seconds after initialisation before tilt corrections are watched.
@@ -100,6 +103,8 @@ impl Default for FusedParams {
             tilt_gate: 16.0,
             tilt_recover_s: 5.0,
             rest_bias_noise: 0.002,
+            rest_gate: 16.0,
+            rest_large_bias_s: 5.0,
             heading_aid: true,
             settle_s: 3.0,
             correction_tau_s: 5.0,
@@ -135,6 +140,7 @@ pub struct FusedFilter {
     last_heading_innovation: Option<f64>,
     heading_rate: f64,
     large_bias: bool,
+    rest_rejected_s: f64,
     decays: Decays,
 }
 
@@ -166,6 +172,7 @@ impl FusedFilter {
             last_heading_innovation: None,
             heading_rate: 0.0,
             large_bias: false,
+            rest_rejected_s: 0.0,
             decays: Decays {
                 tilt_error: Decay::new(params.tilt_error_tau_s),
                 disturbance: Decay::new(params.disturbance_tau_s),
@@ -259,10 +266,15 @@ impl FusedFilter {
         let Some(a) = self.accel_world_lp else { return };
         let n = a.norm();
         if !(0.5 * G..=1.5 * G).contains(&n) {
-            self.reject_tilt(h);
+            self.reject_tilt(q, h);
             return;
         }
         let u = a / n;
+        if u.z < 0.5 {
+            // Over 60° off (upside down looks like no error at all to the linear model).
+            self.reject_tilt(q, h);
+            return;
+        }
         // u ≈ e_z + e_z × δθ + e = (−δθy + e_x, δθx + e_y, 0).
         let r = Vector2::new(u.x, u.y) - self.tilt_error;
         let mut hm = SMatrix::<f64, 2, N>::zeros();
@@ -285,7 +297,7 @@ impl FusedFilter {
             self.accel_trusted = true;
             self.tilt_rejected_s = 0.0;
         } else {
-            self.reject_tilt(h);
+            self.reject_tilt(q, h);
         }
     }
 
@@ -321,24 +333,51 @@ impl FusedFilter {
         self.large_bias
     }
 
-    fn reject_tilt(&mut self, h: f64) {
+    fn reject_tilt(&mut self, q: &mut UnitQuaternion<f64>, h: f64) {
         self.accel_trusted = false;
         self.tilt_rejected_s += h;
-        if self.tilt_rejected_s > self.params.tilt_recover_s {
-            // Long rejection: we, not the accelerometer, are probably wrong. Open up the tilt.
-            self.p[(0, 0)] += 0.1;
-            self.p[(1, 1)] += 0.1;
-            self.tilt_rejected_s = 0.0;
+        if self.tilt_rejected_s <= self.params.tilt_recover_s {
+            return;
+        }
+        // Long rejection: we, not the accelerometer, are probably wrong (a bad start, a stretch of
+        // garbage). Snap the tilt to the low-passed accelerometer, keeping the heading.
+        self.tilt_rejected_s = 0.0;
+        let Some(a) = self.accel_world_lp else { return };
+        if !(0.5 * G..=1.5 * G).contains(&a.norm()) {
+            return;
+        }
+        let fix = UnitQuaternion::rotation_between(&a, &Vector3::z())
+            .unwrap_or_else(|| UnitQuaternion::from_axis_angle(&Vector3::x_axis(), PI));
+        *q = fix * *q;
+        self.accel_world_lp = Some(fix * a);
+        self.tilt_error = Vector2::zeros();
+        let tilt = 0.05f64.powi(2);
+        for i in [0, 1] {
+            self.p.row_mut(i).fill(0.0);
+            self.p.column_mut(i).fill(0.0);
+            self.p[(i, i)] = tilt;
         }
     }
 
     /// At rest the low-passed raw gyro is the bias.
-    pub fn correct_rest_bias(&mut self, q: &mut UnitQuaternion<f64>, gyro_mean: &Vector3<f64>) {
+    /// A steady slow turn looks like rest to the detector, so a "rest bias" far outside what the
+    /// filter believes is rejected; only a long run of such rests is taken as a large bias.
+    /// `known_still` (the app's "hold still" calibration) skips the gate.
+    pub fn correct_rest_bias(&mut self, q: &mut UnitQuaternion<f64>, gyro_mean: &Vector3<f64>, h: f64, known_still: bool) {
         let r = gyro_mean - self.bias;
         let mut hm = SMatrix::<f64, 3, N>::zeros();
         hm.fixed_view_mut::<3, 3>(0, 3).fill_with_identity();
         let rm = SMatrix::<f64, 3, 3>::identity() * self.params.rest_bias_noise.powi(2);
-        self.update(q, r, hm, rm, f64::INFINITY, [true; N]);
+        let gate = if known_still { f64::INFINITY } else { self.params.rest_gate };
+        if self.update(q, r, hm, rm, gate, [true; N]) {
+            self.rest_rejected_s = 0.0;
+            return;
+        }
+        self.rest_rejected_s += h;
+        if self.rest_rejected_s > self.params.rest_large_bias_s {
+            self.enter_large_bias();
+            self.rest_rejected_s = 0.0;
+        }
     }
 
     /// Heading correction from the platform's absolute orientation (device → its own z-up world).

@@ -16,11 +16,14 @@ pub struct RestParams {
     pub min_duration_s: f64,
     /// Time constant of the low-pass filters, s.
     pub lp_tau_s: f64,
+    /// A gyro reading above this is never still, whatever the local mean, rad/s: no phone's
+    /// bias is that large, so this keeps garbage out of the bias estimators.
+    pub gyro_max_rad_s: f64,
 }
 
 impl Default for RestParams {
     fn default() -> Self {
-        RestParams { gyro_dev_rad_s: 2f64.to_radians(), accel_dev_m_s2: 0.5, min_duration_s: 1.5, lp_tau_s: 0.5 }
+        RestParams { gyro_dev_rad_s: 2f64.to_radians(), accel_dev_m_s2: 0.5, min_duration_s: 1.5, lp_tau_s: 0.5, gyro_max_rad_s: 0.6 }
     }
 }
 
@@ -55,7 +58,7 @@ impl RestDetector {
         let mut still = true;
         if let Some(g) = gyro {
             let lp = low_pass(&mut self.gyro_lp, g, dt, &mut self.decay);
-            still &= (g - lp).norm() < p.gyro_dev_rad_s;
+            still &= (g - lp).norm() < p.gyro_dev_rad_s && g.norm() < p.gyro_max_rad_s;
         }
         if let Some(a) = accel {
             let lp = low_pass(&mut self.accel_lp, a, dt, &mut self.decay);

@@ -48,13 +48,43 @@ fn fused_learns_a_large_bias_in_motion() {
 }
 
 #[test]
-fn fused_learns_the_bias_at_rest_quickly() {
+fn fused_learns_a_large_bias_at_rest() {
+    // 4 deg/s is far outside the calibrated-gyro prior: a steady slow turn looks the same to the
+    // rest detector, so the filter waits for 5 s of consistent rests before believing it.
     let bias = Vector3::new(0.5, -4.0, 1.0).map(f64::to_radians);
-    let samples = wavy_motion(6.0, bias, 6.0);
+    let samples = wavy_motion(10.0, bias, 10.0);
     let core = run(Method::Fused, &samples);
     let err = (core.estimate().bias - bias).norm().to_degrees();
     assert!(core.estimate().rest);
     assert!(err < 0.1, "bias error {err:.3} deg/s");
+}
+
+#[test]
+fn hold_still_calibration_learns_at_once() {
+    let bias = Vector3::new(0.5, -4.0, 1.0).map(f64::to_radians);
+    let samples = wavy_motion(4.0, bias, 4.0);
+    let mut core = MotionCore::new(Params::default());
+    core.calibrate(4.0);
+    for (s, _) in &samples {
+        core.push(s);
+    }
+    let err = (core.estimate().bias - bias).norm().to_degrees();
+    assert!(err < 0.1, "bias error {err:.3} deg/s after a 4 s calibration");
+}
+
+#[test]
+fn a_steady_slow_turn_is_not_taken_for_bias() {
+    // Turning at a constant 10 deg/s about the vertical for 4 s, no jitter: looks like rest.
+    let mut core = MotionCore::new(Params::default());
+    let up = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2);
+    for k in 0..240 {
+        let t = k as f64 / 60.0;
+        let w = if t < 1.0 { 0.0 } else { 10f64.to_radians() };
+        let accel = up.inverse() * Vector3::new(0.0, 0.0, G);
+        core.push(&MotionSample { t, gyro: Some(Vector3::new(0.0, w, 0.0)), accel: Some(accel) });
+    }
+    let b = core.estimate().bias.norm().to_degrees();
+    assert!(b < 0.5, "learnt {b:.2} deg/s of a turn as bias");
 }
 
 #[test]
