@@ -18,7 +18,7 @@
 
 use nalgebra::{UnitQuaternion, Vector3};
 
-/// Tuning of [`StepDetector`].
+/// Tuning of [`StepDetector`]. Values out of a sane range (or not finite) fall back to the default.
 #[derive(Clone, Copy, Debug)]
 pub struct StepParams {
     /// Rate of the internal grid, Hz. Default 50 (the slowest input the core accepts).
@@ -192,10 +192,28 @@ pub struct StepDetector {
 impl StepDetector {
     pub fn new(params: StepParams) -> Self {
         let mut p = params;
-        if !(p.grid_hz.is_finite() && p.grid_hz >= 10.0 && p.grid_hz <= 1000.0) {
-            p.grid_hz = StepParams::default().grid_hz;
-        }
-        p.confirm_steps = p.confirm_steps.max(1);
+        let d = StepParams::default();
+        // Out-of-range settings fall back to the defaults: nothing may stall or panic later.
+        let fix = |x: &mut f64, lo: f64, hi: f64, default: f64| {
+            if !(x.is_finite() && *x >= lo && *x <= hi) {
+                *x = default;
+            }
+        };
+        fix(&mut p.grid_hz, 10.0, 1000.0, d.grid_hz);
+        fix(&mut p.lowpass_hz, 0.1, 0.45 * p.grid_hz, d.lowpass_hz);
+        fix(&mut p.baseline_tau_s, 0.05, 100.0, d.baseline_tau_s);
+        fix(&mut p.min_peak_m_s2, 0.0, 100.0, d.min_peak_m_s2);
+        fix(&mut p.min_swing_m_s2, 0.0, 100.0, d.min_swing_m_s2);
+        fix(&mut p.rel_peak, 0.0, 1.0, d.rel_peak);
+        fix(&mut p.min_interval_s, 0.05, 5.0, d.min_interval_s);
+        fix(&mut p.rel_interval, 0.0, 1.0, d.rel_interval);
+        fix(&mut p.max_interval_s, p.min_interval_s, 10.0, d.max_interval_s);
+        fix(&mut p.confirm_ratio, 1.0, 100.0, d.confirm_ratio);
+        fix(&mut p.stride_ratio, 1.0, 100.0, d.stride_ratio);
+        fix(&mut p.fill_ratio, 0.0, 100.0, d.fill_ratio);
+        fix(&mut p.end_ratio, 1.0, 100.0, d.end_ratio);
+        fix(&mut p.max_gap_s, 0.01, 5.0, d.max_gap_s);
+        p.confirm_steps = p.confirm_steps.clamp(1, 64);
         let h = 1.0 / p.grid_hz;
         StepDetector {
             params: p,
@@ -713,9 +731,15 @@ mod tests {
 
     #[test]
     fn bad_params_are_sanitised() {
-        let p = StepParams { grid_hz: f64::NAN, confirm_steps: 0, ..StepParams::default() };
-        let d = StepDetector::new(p);
+        let p = StepParams { grid_hz: f64::NAN, lowpass_hz: 40.0, max_gap_s: 1e9, baseline_tau_s: f64::INFINITY, confirm_steps: 0, ..StepParams::default() };
+        let mut d = StepDetector::new(p);
         assert_eq!(d.params().grid_hz, 50.0);
+        assert_eq!(d.params().lowpass_hz, 3.0);
+        assert_eq!(d.params().max_gap_s, 0.5);
+        assert_eq!(d.params().baseline_tau_s, 1.0);
         assert_eq!(d.params().confirm_steps, 1);
+        // And a long gap is a restart, not millions of grid steps.
+        d.update(0.0, Some(&Vector3::new(0.0, 0.0, 9.8)), &UnitQuaternion::identity());
+        d.update(1e6, Some(&Vector3::new(0.0, 0.0, 9.8)), &UnitQuaternion::identity());
     }
 }
