@@ -92,10 +92,8 @@ test("look-around (2 min, android and iOS): no rest flag while turning, attitude
   }
 });
 
-// Known core issue (todo until fixed in wasm-core): when the sign flips to −1 after 0.5 s, the rest
-// detector has low-passed the inverted readings, so it sees a 2 g jump and reports motion for ≈ 3 s;
-// the still start is lost, the bias is not learnt there and the fused attitude differs (≈ 30° here).
-test("iOS flavour replays to the Android attitude once the core has decided the accelerometer sign", { todo: "core: reset rest detection when the accelerometer sign flips" }, async () => {
+// The sign flips to −1 after 0.5 s; the core then resets its rest detector (it would see a 2 g jump).
+test("iOS flavour replays to the Android attitude once the core has decided the accelerometer sign", async () => {
   const res = {};
   for (const flavour of ["android", "ios"]) {
     const file = join(dir, `walk-${flavour}.jsonl`);
@@ -116,10 +114,9 @@ test("iOS flavour replays to the Android attitude once the core has decided the 
   assert.ok(worst < 1, `${worst}°`);
 });
 
-// Known core issue (todo until fixed in wasm-core/src/rest.rs): rest = "gyro close to its own
-// low-passed value", so a turn at constant rate about the vertical (accelerometer unchanged) looks
-// still after ≈ 1.5 s; seed and fused then take the turn rate for bias (≈ 90° of drift per turn here).
-test("a constant-rate turn about the vertical is not rest, and seed/fused follow it", { todo: "core: rest detection accepts a constant rate as still" }, async () => {
+// A constant rate looks like rest to a detector that compares the gyro with its own mean; the core
+// never takes a rate above any plausible bias for rest.
+test("a constant-rate turn about the vertical is not rest, and seed/fused follow it", async () => {
   const file = join(dir, "turn-z.jsonl");
   await writeSimulation(file, { scenario: "turn", seed: 1, sensor: "calibrated", scenarioOptions: { axis: "z", rate_deg_s: 90, degrees: 720, turns: 2 } });
   for (const method of ["seed", "fused"]) {

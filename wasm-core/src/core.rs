@@ -259,10 +259,10 @@ impl MotionCore {
             return None;
         }
         if self.sign.update(&a, dt) {
-            // The platform delivers gravity inverted: start again with the right sign, and forget
-            // the rest detector's inverted history (it would see a 2 g jump and miss the still start).
+            // The platform delivers gravity inverted: start again with the right sign, and flip the
+            // rest detector's history (it would see a 2 g jump and miss the still start).
             self.initialized = false;
-            self.rest.reset();
+            self.rest.flip_accel();
             if let Estimator::Static(s) = &mut self.estimator {
                 s.calibrate(self.params.static_window_s);
             }

@@ -61,6 +61,8 @@ pub struct FusedParams {
     pub rest_bias_noise: f64,
     pub rest_gate: f64,
     pub rest_large_bias_s: f64,
+    /// Rest rates up to this are taken as bias at once, rad/s (raw phone gyros reach ~6 deg/s).
+    pub rest_plausible_bias: f64,
     /// Use the platform's absolute orientation as a heading reference.
     pub heading_aid: bool,
     /// Seconds after initialisation before tilt corrections are watched.
@@ -105,6 +107,7 @@ impl Default for FusedParams {
             rest_bias_noise: 0.002,
             rest_gate: 16.0,
             rest_large_bias_s: 5.0,
+            rest_plausible_bias: 6f64.to_radians(),
             heading_aid: true,
             settle_s: 3.0,
             correction_tau_s: 5.0,
@@ -360,15 +363,20 @@ impl FusedFilter {
     }
 
     /// At rest the low-passed raw gyro is the bias.
-    /// A steady slow turn looks like rest to the detector, so a "rest bias" far outside what the
-    /// filter believes is rejected; only a long run of such rests is taken as a large bias.
-    /// `known_still` (the app's "hold still" calibration) skips the gate.
+    /// At rest the low-passed raw gyro is the bias. A steady slow turn also looks like rest to the
+    /// detector: a rest rate within what phone gyros' biases reach (`rest_plausible_bias`) is
+    /// believed at once (opening the large-bias mode if needed); a faster one only after rests
+    /// keep saying so for `rest_large_bias_s`. `known_still` (the app's "hold still") skips this.
     pub fn correct_rest_bias(&mut self, q: &mut UnitQuaternion<f64>, gyro_mean: &Vector3<f64>, h: f64, known_still: bool) {
         let r = gyro_mean - self.bias;
         let mut hm = SMatrix::<f64, 3, N>::zeros();
         hm.fixed_view_mut::<3, 3>(0, 3).fill_with_identity();
         let rm = SMatrix::<f64, 3, 3>::identity() * self.params.rest_bias_noise.powi(2);
-        let gate = if known_still { f64::INFINITY } else { self.params.rest_gate };
+        let plausible = known_still || gyro_mean.norm() <= self.params.rest_plausible_bias;
+        if plausible && r.norm() > 3.0 * self.params.bias_init {
+            self.enter_large_bias();
+        }
+        let gate = if plausible { f64::INFINITY } else { self.params.rest_gate };
         if self.update(q, r, hm, rm, gate, [true; N]) {
             self.rest_rejected_s = 0.0;
             return;

@@ -83,6 +83,11 @@ impl RestDetector {
         self.gyro_lp
     }
 
+    /// The accelerometer's sign turned out inverted: flip its history instead of forgetting it.
+    pub fn flip_accel(&mut self) {
+        self.accel_lp = self.accel_lp.map(|a| -a);
+    }
+
     /// Forget everything (after a gap).
     pub fn reset(&mut self) {
         *self = RestDetector::new(self.params);

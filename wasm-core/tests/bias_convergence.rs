@@ -49,10 +49,9 @@ fn fused_learns_a_large_bias_in_motion() {
 
 #[test]
 fn fused_learns_a_large_bias_at_rest() {
-    // 4 deg/s is far outside the calibrated-gyro prior: a steady slow turn looks the same to the
-    // rest detector, so the filter waits for 5 s of consistent rests before believing it.
+    // 4 deg/s is far outside the calibrated-gyro prior, but within what raw gyros show.
     let bias = Vector3::new(0.5, -4.0, 1.0).map(f64::to_radians);
-    let samples = wavy_motion(10.0, bias, 10.0);
+    let samples = wavy_motion(4.0, bias, 4.0);
     let core = run(Method::Fused, &samples);
     let err = (core.estimate().bias - bias).norm().to_degrees();
     assert!(core.estimate().rest);
@@ -74,7 +73,8 @@ fn hold_still_calibration_learns_at_once() {
 
 #[test]
 fn a_steady_slow_turn_is_not_taken_for_bias() {
-    // Turning at a constant 10 deg/s about the vertical for 4 s, no jitter: looks like rest.
+    // Turning at a constant 10 deg/s about the vertical for 4 s, no jitter: looks like rest, but
+    // is faster than any plausible bias.
     let mut core = MotionCore::new(Params::default());
     let up = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2);
     for k in 0..240 {
