@@ -6,7 +6,8 @@ import { fileURLToPath } from "node:url";
 import { initSync, MotionCore } from "../wasm-core/pkg/panowalk_core.js";
 
 const wasmPath = join(dirname(fileURLToPath(import.meta.url)), "../wasm-core/pkg/panowalk_core_bg.wasm");
-initSync({ module: readFileSync(wasmPath) });
+/** The module's linear memory (its size shows whether the core leaks). */
+export const wasmMemory = initSync({ module: readFileSync(wasmPath) }).memory;
 
 export const METHODS = ["gyro", "static", "seed", "fused"];
 export const FLAG_REST = 1;
