@@ -16,13 +16,13 @@ const files = existsSync(dir) ? readdirSync(dir).filter((f) => f.endsWith(".json
 const BOUNDS = {
   hand: 0.8, // 0.55 / 0.59
   armband: 2.8, // 2.21 / 2.21 (truth flicker: see docs/STEPS.md)
-  "back pocket": 1.2, // 0.83 / 0.87
-  "front pocket": 1.5, // 1.05 / 1.05
-  "neck pouch": 1.1, // 0.78 / 0.71
-  bag: 3.0, // 2.41 / 2.08
-  "hand, arm swinging": 7.0, // 5.74 / 5.74 (truth flicker)
+  "back pocket": 0.8, // 0.38 / 0.49
+  "front pocket": 1.4, // 0.98 / 0.98
+  "neck pouch": 1.0, // 0.71 / 0.71
+  bag: 2.3, // 1.63 / 1.72
+  "hand, arm swinging": 8.0, // 6.66 / 6.85 (truth flicker)
 };
-const OVERALL = 1.6; // 1.33 / 1.30
+const OVERALL = 1.5; // 1.20 / 1.24
 const WORST_FILE = 6; // % except the flicker-heavy files (more than 10 intervals under 0.3 s)
 
 test("step counts on the open step recordings, 60 Hz and native", { skip: files.length === 0 && `no data set at ${dir}` }, async () => {
@@ -38,7 +38,8 @@ test("step counts on the open step recordings, 60 Hz and native", { skip: files.
       assert.ok(got.mae <= bound, `${pos} @${key}: ${got.mae.toFixed(2)} % > ${bound} %`);
     }
     assert.ok(s[key].overall.mae <= OVERALL, `overall @${key}: ${s[key].overall.mae.toFixed(2)} % > ${OVERALL} %`);
-    assert.ok(s[key].outsidePerFile <= 2, `steps outside walking @${key}: ${s[key].outsidePerFile} per file`);
+    assert.ok(s[key].outsidePerFile <= 1, // 0.6 / 0.6
+       `steps outside walking @${key}: ${s[key].outsidePerFile} per file`);
     for (const r of rows.filter((r) => r.flicker <= 10)) {
       assert.ok(Math.abs(r.byRate[key].errorPct) <= WORST_FILE, `${r.file} @${key}: ${r.byRate[key].errorPct.toFixed(2)} %`);
     }

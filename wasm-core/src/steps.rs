@@ -52,6 +52,10 @@ pub struct StepParams {
     /// An interval of `end_ratio` times the period or more ends the bout (the next steps must
     /// confirm a new one). Default 2.6.
     pub end_ratio: f64,
+    /// A turn of the low-passed gravity direction by more than this over two steps (or across the
+    /// confirming candidates) is handling the phone, not walking (putting it into a bag, taking it
+    /// out): it ends or blocks a bout, degrees. 0 = off. Default 45.
+    pub handling_deg: f64,
     /// A gap in the input longer than this restarts the detector, s. Default 0.5.
     pub max_gap_s: f64,
 }
@@ -73,6 +77,7 @@ impl Default for StepParams {
             stride_ratio: 1.3,
             fill_ratio: 1.8,
             end_ratio: 2.6,
+            handling_deg: 45.0,
             max_gap_s: 0.5,
         }
     }
@@ -93,6 +98,7 @@ pub struct StepEvent {
 /// Largest |a| taken as is, m/s² (phones saturate far below); larger readings are clamped.
 const MAX_ACCEL: f64 = 200.0;
 const STANDARD_GRAVITY: f64 = 9.80665;
+const GRAVITY_TAU_S: f64 = 0.5;
 /// Intervals kept for the period estimate.
 const PERIOD_HISTORY: usize = 4;
 /// Peak heights kept for the adaptive threshold, and for how long, s.
@@ -158,6 +164,8 @@ struct Candidate {
     t: f64,
     peak: f64,
     heading: Option<f64>,
+    /// Low-passed accelerometer direction (device frame) at the peak.
+    down: Vector3<f64>,
 }
 
 /// Steps from accelerometer samples, one sample at a time. No I/O, no clock, never panics.
@@ -184,6 +192,10 @@ pub struct StepDetector {
     /// (time, height) of recent candidate peaks.
     peaks: Recent<(f64, f64), PEAK_HISTORY>,
     heading: Option<f64>,
+    /// Accelerometer low-passed with `GRAVITY_TAU_S` (device frame), and the directions of the
+    /// last two steps: a fast change means the phone is being handled, not carried.
+    gravity: Vector3<f64>,
+    step_down: Recent<Vector3<f64>, 2>,
     /// Reported steps not yet handed out (a few; more right after a bout is confirmed).
     events: Vec<StepEvent>,
     count: u64,
@@ -213,6 +225,7 @@ impl StepDetector {
         fix(&mut p.fill_ratio, 0.0, 100.0, d.fill_ratio);
         fix(&mut p.end_ratio, 1.0, 100.0, d.end_ratio);
         fix(&mut p.max_gap_s, 0.01, 5.0, d.max_gap_s);
+        fix(&mut p.handling_deg, 0.0, 180.0, d.handling_deg);
         p.confirm_steps = p.confirm_steps.clamp(1, 64);
         let h = 1.0 / p.grid_hz;
         StepDetector {
@@ -233,6 +246,8 @@ impl StepDetector {
             intervals: Recent::new(0.0),
             peaks: Recent::new((0.0, 0.0)),
             heading: None,
+            gravity: Vector3::new(0.0, 0.0, STANDARD_GRAVITY),
+            step_down: Recent::new(Vector3::zeros()),
             events: Vec::new(),
             count: 0,
         }
@@ -264,7 +279,10 @@ impl StepDetector {
         if let Some(a) = accel {
             if t.is_finite() && a.iter().all(|c| c.is_finite()) {
                 self.heading = heading_of_travel(q);
-                self.feed(t, a.norm().min(MAX_ACCEL));
+                let dt = self.last.map_or(0.0, |(t0, _)| (t - t0).clamp(0.0, 1.0));
+                let a = if a.norm() > MAX_ACCEL { a * (MAX_ACCEL / a.norm()) } else { *a };
+                self.gravity += (a - self.gravity) * (1.0 - (-dt / GRAVITY_TAU_S).exp());
+                self.feed(t, a.norm());
             }
         }
         (!self.events.is_empty()).then(|| self.events.remove(0))
@@ -365,7 +383,7 @@ impl StepDetector {
             return;
         }
         self.valley = y;
-        let new = Candidate { t, peak: y, heading: self.heading };
+        let new = Candidate { t, peak: y, heading: self.heading, down: self.gravity.normalize() };
         match self.candidate {
             Some(c) if t - c.t <= self.spacing() => {
                 if y > c.peak {
@@ -402,7 +420,10 @@ impl StepDetector {
             let dt = c.t - self.last_step_t;
             let period = self.period();
             let fill = p.fill_ratio > 0.0 && dt > p.fill_ratio * period;
-            if dt <= p.max_interval_s && dt < p.end_ratio * period {
+            let handled = p.handling_deg > 0.0
+                && self.step_down.len() == 2
+                && angle_deg(&self.step_down.iter().next().copied().unwrap_or(c.down), &c.down) > p.handling_deg;
+            if dt <= p.max_interval_s && dt < p.end_ratio * period && !handled {
                 if fill {
                     // Filled steps stay out of the period estimate: no feedback.
                     self.emit(Candidate { t: self.last_step_t + 0.5 * dt, ..c });
@@ -414,6 +435,7 @@ impl StepDetector {
             }
             self.in_bout = false;
             self.intervals.clear();
+            self.step_down.clear();
         }
         if self.pending.last().is_some_and(|l| c.t - l.t > p.max_interval_s) {
             self.pending.clear();
@@ -439,6 +461,9 @@ impl StepDetector {
     /// strides (two steps: left and right may differ, e.g. in a pocket) within `confirm_ratio`.
     fn regular(&self) -> bool {
         let p = &self.params;
+        if p.handling_deg > 0.0 && angle_deg(&self.pending[0].down, &self.pending[self.pending.len() - 1].down) > p.handling_deg {
+            return false;
+        }
         let t: Vec<f64> = self.pending.iter().map(|c| c.t).collect();
         if t.windows(2).any(|w| !(w[1] - w[0] >= p.min_interval_s && w[1] - w[0] <= p.max_interval_s)) {
             return false;
@@ -454,6 +479,7 @@ impl StepDetector {
 
     fn emit(&mut self, c: Candidate) {
         self.last_step_t = c.t;
+        self.step_down.push(c.down);
         self.count += 1;
         self.events.push(StepEvent { t: c.t, cadence_spm: 60.0 / self.period(), heading_deg: c.heading });
     }
@@ -502,6 +528,10 @@ impl<T: Copy, const N: usize> Recent<T, N> {
     fn iter(&self) -> impl Iterator<Item = &T> {
         self.v[..self.n].iter()
     }
+}
+
+fn angle_deg(a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
+    a.dot(b).clamp(-1.0, 1.0).acos().to_degrees()
 }
 
 /// Median of up to 8 values (insertion sort on the stack: `sort_by` costs KiBs of WASM).
@@ -692,6 +722,39 @@ mod tests {
             Vector3::new(0.8 * r.next(), 9.81 + 0.8 * r.next() + bump, 0.8 * r.next())
         }, |_| UnitQuaternion::identity());
         assert!(shaking.len() <= 1, "shaking: {}", shaking.len());
+    }
+
+    #[test]
+    fn walking_while_looking_up_and_down_still_counts() {
+        // A viewer: pitch sweeps of ±25° every 6 s while walking; gravity moves in the device frame.
+        let ev = run(60.0, 36.0, |t, r| {
+            let pitch = 25f64.to_radians() * (2.0 * PI * t / 6.0).sin();
+            let up = 9.81 + walk_accel(t, 2.0, 32.0, 1.8);
+            Vector3::new(0.1 * r.next(), up * pitch.cos(), up * pitch.sin())
+        }, |_| UnitQuaternion::identity());
+        assert!((ev.len() as i64 - 54).abs() <= 1, "{} steps", ev.len());
+    }
+
+    #[test]
+    fn handling_the_phone_is_not_a_walk() {
+        // Regular bumps (2/s) while the phone turns 120° within 2 s, as when put into a bag.
+        let handling = |t: f64, _: &mut Lcg| {
+            let turn = (120f64.to_radians() * ((t - 2.0) / 2.0).clamp(0.0, 1.0)).min(PI);
+            let bump = if (2.0..4.5).contains(&t) && ((t - 2.0) * 2.0).fract() < 0.08 { 4.0 } else { 0.0 };
+            let g = 9.81 + bump;
+            Vector3::new(0.0, g * turn.cos(), g * turn.sin())
+        };
+        assert!(run(60.0, 8.0, handling, |_| UnitQuaternion::identity()).is_empty());
+        let mut d = StepDetector::new(StepParams { handling_deg: 0.0, ..StepParams::default() });
+        let (mut rng, mut n) = (Lcg(1), 0);
+        for k in 0..(8 * 60) {
+            let t = k as f64 / 60.0;
+            n += d.update(t, Some(&handling(t, &mut rng)), &UnitQuaternion::identity()).is_some() as usize;
+            while d.next_event().is_some() {
+                n += 1;
+            }
+        }
+        assert!(n >= 4, "without the handling check the bumps are a walk: {n}");
     }
 
     #[test]

@@ -52,6 +52,7 @@ impl StepCounter {
             "stride_ratio" => p.stride_ratio = value,
             "fill_ratio" => p.fill_ratio = value,
             "end_ratio" => p.end_ratio = value,
+            "handling_deg" => p.handling_deg = value,
             "max_gap_s" => p.max_gap_s = value,
             _ => return Err(JsError::new(&["unknown step parameter ", name].concat())),
         }
