@@ -6,6 +6,7 @@ import { spawnSync } from "node:child_process";
 import { statSync, readdirSync, existsSync } from "node:fs";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
+import { checkSizes } from "./check-size.js";
 
 const root = join(dirname(fileURLToPath(import.meta.url)), "..");
 const wasm = join(root, "target/wasm32-unknown-unknown/release/panowalk_core.wasm");
@@ -26,3 +27,8 @@ if (!existsSync(join(pkg, "panowalk_core_bg.wasm")) || statSync(wasm).mtimeMs > 
 }
 const size = statSync(join(pkg, "panowalk_core_bg.wasm")).size;
 console.log(`[build] wasm-core/pkg/panowalk_core_bg.wasm ${(size / 1024).toFixed(1)} KiB`);
+// Size budget (tools/check-size.js): a wasm over it fails the build.
+if (checkSizes({ wasm: true, app: false }).length) {
+  console.error("[build] wasm-core/pkg/panowalk_core_bg.wasm is over its size budget (tools/check-size.js)");
+  process.exit(1);
+}

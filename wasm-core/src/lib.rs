@@ -2,6 +2,7 @@
 //!
 //! Plain Rust types, no I/O and no clock; `wasm` is a thin wasm-bindgen facade over [`MotionCore`].
 
+pub mod allan;
 pub mod bias;
 pub mod core;
 pub mod decay;
@@ -13,6 +14,7 @@ pub mod rest;
 pub mod sample;
 pub mod steps;
 mod wasm;
+mod wasm_allan;
 mod wasm_steps;
 
 pub use crate::core::{Estimate, MotionCore, OUTPUT_STRIDE};

@@ -1,0 +1,168 @@
+#!/usr/bin/env node
+// `npm run bench`: speed and size figures, all in one run on the same data so that the ratios hold
+// on a busy machine. Figures only, never pass/fail. The last line is one JSON object (names stable).
+//   node tools/bench/run.js [--log <file.jsonl>] [--repeats N] [--no-browser] [--no-native]
+
+import { spawnSync } from "node:child_process";
+import { mkdtempSync, rmSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { parseArgs } from "node:util";
+import AHRS from "ahrs";
+import { MotionCore } from "../core.js";
+import { StepCounter } from "../../wasm-core/pkg/panowalk_core.js";
+import { ROW } from "../../web/src/frames.js";
+import { appJsSize, wasmSize } from "../check-size.js";
+import { benchRows, DEFAULT_LOG, ROOT, writeRowsFile } from "./data.js";
+import { rk4Integrate } from "./rk4.js";
+import { firstFrame } from "./first-frame.js";
+
+const { values } = parseArgs({
+  options: {
+    log: { type: "string", default: DEFAULT_LOG },
+    repeats: { type: "string", default: "9" },
+    "no-browser": { type: "boolean", default: false },
+    "no-native": { type: "boolean", default: false },
+  },
+});
+const REPEATS = Math.max(1, Number(values.repeats) || 9);
+const BATCH = 1024; // rows per pushBatch, as bench_rows.rs
+const tmp = mkdtempSync(join(tmpdir(), "panowalk-bench-"));
+process.on("exit", () => rmSync(tmp, { recursive: true, force: true }));
+
+const data = await benchRows(values.log, { tmp });
+const { rows, samples } = data;
+console.log(`data: ${data.name}, ${samples} samples at ${data.rate_hz.toFixed(1)} Hz; min of ${REPEATS} rounds (plus one warm-up pass)`);
+
+/** ns per sample of one pass of `fn` over the data. */
+function once(fn) {
+  const t0 = process.hrtime.bigint();
+  fn();
+  return Number(process.hrtime.bigint() - t0) / samples;
+}
+
+// Keeps results alive so that no engine can drop the work.
+let sink = 0;
+
+function wasmBatch(method, withSteps) {
+  return () => {
+    const core = new MotionCore(method, true, 0);
+    const steps = withSteps ? new StepCounter() : null;
+    const stride = MotionCore.outputStride();
+    const quats = new Float64Array(BATCH * 4);
+    for (let o = 0; o < rows.length; o += BATCH * ROW) {
+      const batch = rows.subarray(o, Math.min(rows.length, o + BATCH * ROW));
+      const est = core.pushBatch(batch);
+      if (steps) {
+        // as web/src/pipeline.js: each row's attitude copied for the step detector
+        const n = batch.length / ROW;
+        for (let i = 0; i < n; i++) for (let k = 0; k < 4; k++) quats[4 * i + k] = est[stride * i + k];
+        sink += steps.pushBatch(batch, n === BATCH ? quats : quats.subarray(0, n * 4)).length;
+      }
+      sink += est[est.length - 8];
+    }
+    core.free();
+    steps?.free();
+  };
+}
+
+function wasmSingle(method) {
+  return () => {
+    const core = new MotionCore(method, true, 0);
+    const out = new Float64Array(MotionCore.outputStride());
+    for (let o = 0; o < rows.length; o += ROW) {
+      core.push(rows[o], rows[o + 1], rows[o + 2], rows[o + 3], rows[o + 4], rows[o + 5], rows[o + 6]);
+      core.readEstimate(out);
+      sink += out[0];
+    }
+    core.free();
+  };
+}
+
+function madgwick() {
+  const f = new AHRS({ sampleInterval: Math.round(data.rate_hz), algorithm: "Madgwick" }); // its default beta
+  let last = rows[0];
+  for (let o = 0; o < rows.length; o += ROW) {
+    const dt = rows[o] - last;
+    last = rows[o];
+    if (!Number.isFinite(rows[o + 1]) || !Number.isFinite(rows[o + 4])) continue;
+    f.update(rows[o + 1], rows[o + 2], rows[o + 3], rows[o + 4], rows[o + 5], rows[o + 6], undefined, undefined, undefined, dt > 0 ? dt : undefined);
+  }
+  sink += f.getQuaternion().w;
+}
+
+// Rounds: every contender once per round, so that a load change on the machine hits all of them;
+// each figure is the minimum over the rounds.
+const js = {
+  wasm_full_batch_ns: wasmBatch("fused", true),
+  wasm_fused_batch_ns: wasmBatch("fused", false),
+  wasm_gyro_batch_ns: wasmBatch("gyro", false),
+  wasm_fused_single_ns: wasmSingle("fused"),
+  js_madgwick_ahrs_ns: madgwick,
+  js_rk4_ns: () => (sink += rk4Integrate(rows, ROW)[0]),
+};
+const r = Object.fromEntries(Object.keys(js).map((k) => [k, Infinity]));
+let native = null;
+if (!values["no-native"]) {
+  const file = join(tmp, "rows.f64");
+  writeRowsFile(file, rows);
+  const build = spawnSync("cargo", ["build", "-q", "--release", "--example", "bench_rows", "-p", "panowalk-core"], { cwd: ROOT, stdio: ["ignore", "inherit", "inherit"] });
+  if (build.status === 0) native = { file, bin: join(ROOT, "target/release/examples/bench_rows") };
+  else console.log("native: not measured (cargo build failed)");
+}
+for (const fn of Object.values(js)) fn(); // warm-up: JIT and WASM tiers
+for (let round = 0; round < REPEATS; round++) {
+  for (const [k, fn] of Object.entries(js)) r[k] = Math.min(r[k], once(fn));
+  if (native) {
+    const run = spawnSync(native.bin, [native.file, "2"], { cwd: ROOT, encoding: "utf8" });
+    if (run.status !== 0) {
+      console.log(`native: not measured (${run.stderr.trim()})`);
+      native = null;
+      continue;
+    }
+    const n = JSON.parse(run.stdout.trim().split("\n").at(-1));
+    r.native_full_ns = Math.min(r.native_full_ns ?? Infinity, n.full_ns);
+    r.native_fused_ns = Math.min(r.native_fused_ns ?? Infinity, n.fused_ns);
+    r.native_gyro_ns = Math.min(r.native_gyro_ns ?? Infinity, n.gyro_ns);
+  }
+}
+const ratio = (a, b) => (Number.isFinite(a) && Number.isFinite(b) && b > 0 ? a / b : null);
+r.ratio_wasm_native = ratio(r.wasm_full_batch_ns, r.native_full_ns);
+r.ratio_wasm_js_madgwick = ratio(r.wasm_full_batch_ns, r.js_madgwick_ahrs_ns);
+r.ratio_wasm_js_rk4 = ratio(r.wasm_gyro_batch_ns, r.js_rk4_ns);
+
+const w = wasmSize();
+const a = appJsSize();
+r.wasm_bytes = w?.bytes ?? null;
+r.wasm_gzip_bytes = w?.gzip ?? null;
+r.app_js_gzip_bytes = a?.gzip ?? null;
+
+if (!values["no-browser"]) {
+  const ff = await firstFrame({ runs: 3 });
+  if (ff.skipped) console.log(`first frame: not measured (${ff.skipped})`);
+  else {
+    r.first_frame_ms = Math.min(...ff.ms);
+    console.log(`first frame: ${ff.image}, runs ${ff.ms.map((m) => m.toFixed(0)).join(", ")} ms`);
+  }
+}
+
+const ns = (x) => (Number.isFinite(x) ? `${x.toFixed(0).padStart(6)} ns/sample` : "          -");
+const x = (v) => (Number.isFinite(v) ? `${v.toFixed(2)}×` : "-");
+console.log(`core, WASM in Node, batch (fused + steps) ${ns(r.wasm_full_batch_ns)}   (target ≤ 300)`);
+console.log(`core, WASM in Node, batch (fused only)    ${ns(r.wasm_fused_batch_ns)}`);
+console.log(`core, WASM in Node, batch (gyro RK4 only) ${ns(r.wasm_gyro_batch_ns)}`);
+console.log(`core, WASM in Node, single push (fused)   ${ns(r.wasm_fused_single_ns)}`);
+console.log(`core, native (fused + steps)              ${ns(r.native_full_ns)}`);
+console.log(`core, native (fused only)                 ${ns(r.native_fused_ns)}`);
+console.log(`core, native (gyro RK4 only)              ${ns(r.native_gyro_ns)}`);
+console.log(`npm ahrs 1.3.3 Madgwick (IMU), JS         ${ns(r.js_madgwick_ahrs_ns)}`);
+console.log(`plain-JS RK4 gyro integration             ${ns(r.js_rk4_ns)}`);
+console.log(`WASM / native (full)        ${x(r.ratio_wasm_native)}   (target ≤ 1.5×)`);
+console.log(`WASM full / JS Madgwick     ${x(r.ratio_wasm_js_madgwick)}   (target ≤ 0.5×: twice as fast)`);
+console.log(`WASM gyro / plain-JS RK4    ${x(r.ratio_wasm_js_rk4)}`);
+const kib = (b) => (b === null ? "-" : `${(b / 1024).toFixed(1)} KiB`);
+console.log(`wasm ${kib(r.wasm_bytes)}, gzip ${kib(r.wasm_gzip_bytes)} (budget 60 KiB); app JS gzip ${kib(r.app_js_gzip_bytes)} (budget 200 KiB)`);
+if (sink === 0.123456789) console.log(""); // uses the sink
+
+const round = (v) => (typeof v === "number" ? Number(v.toPrecision(4)) : v);
+console.log(JSON.stringify({ log: data.name, samples, repeats: REPEATS, ...Object.fromEntries(Object.entries(r).map(([k, v]) => [k, round(v ?? null)])) }));
