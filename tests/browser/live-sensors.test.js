@@ -171,3 +171,47 @@ test("live sensors: calibration, recenter, gyro off, and the recorder's log", { 
   assert.ok(Math.abs(motion[10].accelerationIncludingGravity.y - 9.8) < 0.051);
   assert.ok(events.some((e) => e?.type === "screen" && e.angle === 0), "the screen angle is recorded");
 });
+
+test("live sensors: events stopping shows a note, and the view follows again when they resume", { skip: skip ?? false, timeout: 120_000 }, async (t) => {
+  buildOnce();
+  const server = await serve();
+  const context = await launch();
+  t.after(async () => {
+    await context.close();
+    await server.close();
+  });
+  const page = await context.newPage();
+  const cdp = await context.newCDPSession(page);
+  const TYPES = ["accelerometer", "linear-acceleration", "gyroscope"];
+  const sensors = async (enabled) => {
+    for (const type of TYPES) await cdp.send("Emulation.setSensorOverrideEnabled", { enabled, type, ...(enabled ? { metadata: { available: true } } : {}) });
+  };
+  const read = (type, reading) => cdp.send("Emulation.setSensorOverrideReadings", { type, reading });
+  const still = async () => {
+    await read("accelerometer", xyz([0, 1, 0], G));
+    await read("linear-acceleration", xyz([0, 0, 0]));
+    await read("gyroscope", xyz([0, 0, 0]));
+  };
+  await sensors(true);
+  await still();
+  await page.goto(`${server.url}/`);
+  await waitState(page, (s) => s.ready, null, 60_000);
+  await page.click("#start-button");
+  await waitState(page, (s) => s.source === "live" && s.initialized && s.samples > 30, null, 30_000);
+  // The sensors go away (as when the OS stops delivering): a note, drag keeps working.
+  await sensors(false);
+  const stalled = await waitState(page, (s) => s.sensorStatus === "stalled", null, 10_000);
+  assert.match(await page.textContent("#messages"), /Motion events stopped/);
+  await page.keyboard.press("ArrowRight");
+  await waitState(page, (s, y) => Math.abs(wrap180(s.yaw - y - 5)) < 0.2, stalled.yaw, 10_000);
+  // They come back: live again, note gone, the view turns with the phone.
+  await sensors(true);
+  await still();
+  const back = await waitState(page, (s) => s.sensorStatus === "live", null, 10_000);
+  assert.doesNotMatch(await page.textContent("#messages"), /Motion events stopped/);
+  await read("gyroscope", xyz([0, 1, 0], RATE));
+  await page.waitForTimeout(1500);
+  await read("gyroscope", xyz([0, 0, 0]));
+  const turned = await page.evaluate(() => window.panowalk.state());
+  assert.ok(wrap180(turned.yaw - back.yaw) < -20, `the view follows the phone again (${wrap180(turned.yaw - back.yaw)}°)`);
+});

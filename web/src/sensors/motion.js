@@ -6,6 +6,7 @@ import { isEmptyMotion } from "../frames.js";
 
 const NO_SENSOR_MS = 2500; // no usable event by then: treat as no sensors
 const STALL_MS = 1000;
+const RETRY_MS = 1000;
 
 /** status: "off" | "waiting" | "live" | "none" (no sensors) | "stalled" (events stopped). */
 export class DeviceMotionSource {
@@ -15,6 +16,7 @@ export class DeviceMotionSource {
     this.status = "off";
     this.lastEventMs = 0;
     this.connectedMs = 0;
+    this.retryMs = 0;
     this.handle = (ev) => {
       if (isEmptyMotion(ev)) return;
       this.lastEventMs = performance.now();
@@ -54,5 +56,11 @@ export class DeviceMotionSource {
   update(nowMs) {
     if (this.status === "waiting" && nowMs - this.connectedMs > NO_SENSOR_MS) this.set("none");
     else if (this.status === "live" && document.visibilityState === "visible" && nowMs - this.lastEventMs > STALL_MS) this.set("stalled");
+    else if (this.status === "stalled" && nowMs - this.retryMs > RETRY_MS) {
+      // Re-adding the listener makes Chromium start its sensor pump again if it gave up.
+      this.retryMs = nowMs;
+      window.removeEventListener("devicemotion", this.handle);
+      window.addEventListener("devicemotion", this.handle);
+    }
   }
 }
