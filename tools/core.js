@@ -12,4 +12,6 @@ export const wasmMemory = initSync({ module: readFileSync(wasmPath) }).memory;
 export const METHODS = ["gyro", "static", "seed", "fused"];
 export const FLAG_REST = 1;
 export const FLAG_ACCEL_TRUSTED = 2;
+export const FLAG_INITIALIZED = 4;
+export const FLAG_LARGE_BIAS = 8;
 export { MotionCore };

@@ -16,6 +16,8 @@ pub const OUTPUT_STRIDE: usize = 8;
 pub const FLAG_REST: u32 = 1;
 pub const FLAG_ACCEL_TRUSTED: u32 = 2;
 pub const FLAG_INITIALIZED: u32 = 4;
+/// `fused` has found the gyro's bias large (a raw or uncalibrated gyro) and learns it in motion.
+pub const FLAG_LARGE_BIAS: u32 = 8;
 
 /// What the core believes after a sample.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -27,6 +29,7 @@ pub struct Estimate {
     pub rest: bool,
     pub accel_trusted: bool,
     pub initialized: bool,
+    pub large_bias: bool,
 }
 
 impl Estimate {
@@ -36,7 +39,10 @@ impl Estimate {
     }
 
     pub fn flags(&self) -> u32 {
-        (self.rest as u32) * FLAG_REST + (self.accel_trusted as u32) * FLAG_ACCEL_TRUSTED + (self.initialized as u32) * FLAG_INITIALIZED
+        (self.rest as u32) * FLAG_REST
+            + (self.accel_trusted as u32) * FLAG_ACCEL_TRUSTED
+            + (self.initialized as u32) * FLAG_INITIALIZED
+            + (self.large_bias as u32) * FLAG_LARGE_BIAS
     }
 }
 
@@ -115,6 +121,7 @@ impl MotionCore {
                 rest: false,
                 accel_trusted: false,
                 initialized: false,
+                large_bias: false,
             },
         }
     }
@@ -331,9 +338,9 @@ impl MotionCore {
 
     fn publish(&mut self, shown: &UnitQuaternion<f64>, bias: &Vector3<f64>, rest: bool) {
         let q = if shown.coords.iter().all(|c| c.is_finite()) { *shown } else { self.latest.q };
-        let accel_trusted = match &self.estimator {
-            Estimator::Fused(f) => f.accel_trusted(),
-            _ => false,
+        let (accel_trusted, large_bias) = match &self.estimator {
+            Estimator::Fused(f) => (f.accel_trusted(), f.large_bias()),
+            _ => (false, false),
         };
         self.latest = Estimate {
             q: UnitQuaternion::new_normalize(q.into_inner()),
@@ -341,6 +348,7 @@ impl MotionCore {
             rest,
             accel_trusted,
             initialized: self.initialized,
+            large_bias,
         };
     }
 }
