@@ -26,6 +26,14 @@ export async function run(args) {
     if (!m || !Number.isFinite(Number(m[2]))) throw new UsageError(`--param takes name=number (got ${p})`);
     params[m[1]] = Number(m[2]);
   }
+  const probe = new StepCounter();
+  try {
+    for (const [k, v] of Object.entries(params)) probe.setParam(k, v);
+  } catch (e) {
+    throw new UsageError(`--param: ${e.message}`);
+  } finally {
+    probe.free();
+  }
   const rows = [];
   for (const file of positionals) rows.push(await countSteps(file, { rates, params }));
   if (values.json) console.log(JSON.stringify(rows));
