@@ -1,5 +1,5 @@
 // The benchmark's data: one real 60 Hz phone log, as the core's input rows, repeated end to end
-// (times shifted) to about `minSamples` samples so each timed pass lasts long enough to measure.
+// (times shifted) when it has fewer than `minSamples` samples.
 
 import { existsSync, writeFileSync } from "node:fs";
 import { basename, join } from "node:path";

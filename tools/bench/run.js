@@ -1,10 +1,10 @@
 #!/usr/bin/env node
 // `npm run bench`: speed and size figures, all in one run on the same data so that the ratios hold
 // on a busy machine. Figures only, never pass/fail. The last line is one JSON object (names stable).
-//   node tools/bench/run.js [--log <file.jsonl>] [--repeats N] [--no-browser] [--no-native]
+//   node tools/bench/run.js [--log <file.jsonl>] [--repeats N] [--min-samples N] [--no-browser] [--no-native]
 
 import { spawnSync } from "node:child_process";
-import { mkdtempSync, rmSync } from "node:fs";
+import { existsSync, mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { parseArgs } from "node:util";
@@ -20,17 +20,24 @@ import { firstFrame } from "./first-frame.js";
 const { values } = parseArgs({
   options: {
     log: { type: "string", default: DEFAULT_LOG },
-    repeats: { type: "string", default: "9" },
+    repeats: { type: "string", default: "40" },
+    "min-samples": { type: "string", default: "7000" },
     "no-browser": { type: "boolean", default: false },
     "no-native": { type: "boolean", default: false },
   },
 });
-const REPEATS = Math.max(1, Number(values.repeats) || 9);
+// Short passes, many rounds: on a shared machine a pass of a few ms has a fair chance to run
+// without being preempted, so the minimum approaches the unloaded speed.
+const REPEATS = Math.max(1, Number(values.repeats) || 40);
 const BATCH = 1024; // rows per pushBatch, as bench_rows.rs
 const tmp = mkdtempSync(join(tmpdir(), "panowalk-bench-"));
 process.on("exit", () => rmSync(tmp, { recursive: true, force: true }));
 
-const data = await benchRows(values.log, { tmp });
+if (values.log !== DEFAULT_LOG && !existsSync(values.log)) {
+  console.error(`bench: ${values.log}: no such file`);
+  process.exit(2);
+}
+const data = await benchRows(values.log, { tmp, minSamples: Number(values["min-samples"]) || 7000 });
 const { rows, samples } = data;
 console.log(`data: ${data.name}, ${samples} samples at ${data.rate_hz.toFixed(1)} Hz; min of ${REPEATS} rounds (plus one warm-up pass)`);
 
