@@ -21,11 +21,12 @@ test("batch and single-sample calls agree exactly", () => {
     const a = new MotionCore(method);
     const b = new MotionCore(method);
     const batch = a.pushBatch(data);
-    const one = new Float64Array(8);
+    const k = MotionCore.outputStride();
+    const one = new Float64Array(k);
     for (let i = 0; i < 500; i++) {
       b.push(...data.subarray(i * 7, i * 7 + 7));
       b.readEstimate(one);
-      assert.deepEqual(Array.from(one), Array.from(batch.subarray(i * 8, i * 8 + 8)), `${method} row ${i}`);
+      assert.deepEqual(Array.from(one), Array.from(batch.subarray(i * k, i * k + k)), `${method} row ${i}`);
     }
   }
 });
@@ -39,8 +40,9 @@ test("hostile rows keep the quaternion finite and unit", () => {
   });
   for (const method of METHODS) {
     const out = new MotionCore(method).pushBatch(data);
+    const k = MotionCore.outputStride();
     for (let i = 0; i < 3000; i++) {
-      const q = out.subarray(i * 8, i * 8 + 4);
+      const q = out.subarray(i * k, i * k + 4);
       assert.ok(q.every(Number.isFinite), `${method} row ${i}: ${q}`);
       assert.ok(Math.abs(Math.hypot(...q) - 1) <= 1e-9, `${method} row ${i}: norm ${Math.hypot(...q)}`);
     }
@@ -50,7 +52,7 @@ test("hostile rows keep the quaternion finite and unit", () => {
 test("unknown method is a clear error; a partial row is counted, not read", () => {
   assert.throws(() => new MotionCore("madgwick"), /unknown method "madgwick"/);
   const core = new MotionCore("fused");
-  assert.equal(core.pushBatch(new Float64Array(10)).length, 8);
+  assert.equal(core.pushBatch(new Float64Array(10)).length, MotionCore.outputStride());
   assert.equal(core.counters()[1], 1);
 });
 
@@ -79,8 +81,9 @@ test("iOS-inverted accelerometer is detected from the data and gives the same at
   const ios = rows(n, (i) => [i / 60, 0, 0, 0, -0.3, -9.5, -2.4]);
   const a = new MotionCore("fused");
   const b = new MotionCore("fused");
-  const qa = a.pushBatch(android).subarray((n - 1) * 8, (n - 1) * 8 + 4);
-  const qb = b.pushBatch(ios).subarray((n - 1) * 8, (n - 1) * 8 + 4);
+  const k = MotionCore.outputStride();
+  const qa = a.pushBatch(android).subarray((n - 1) * k, (n - 1) * k + 4);
+  const qb = b.pushBatch(ios).subarray((n - 1) * k, (n - 1) * k + 4);
   assert.equal(a.accelSign(), 1);
   assert.equal(b.accelSign(), -1);
   const dot = Math.abs(qa.reduce((s, v, i) => s + v * qb[i], 0));

@@ -1,6 +1,7 @@
 #!/usr/bin/env node
-// Builds wasm-core once, for the browser and Node alike: cargo (wasm32, release) then wasm-bindgen
-// --target web into wasm-core/pkg/. Node loads the same files with an explicit initSync.
+// Builds wasm-core once, for the browser and Node alike: cargo (wasm32, release), wasm-bindgen
+// --target web into wasm-core/pkg/, then binaryen's wasm-opt -O3 (npm package `binaryen`: smaller
+// and no slower). Node loads the same files with an explicit initSync.
 
 import { spawnSync } from "node:child_process";
 import { statSync, readdirSync, existsSync } from "node:fs";
@@ -24,6 +25,8 @@ run("cargo", ["build", "--release", "--target", "wasm32-unknown-unknown", "-p", 
 const newest = (dir) => Math.max(...readdirSync(dir).map((f) => statSync(join(dir, f)).mtimeMs));
 if (!existsSync(join(pkg, "panowalk_core_bg.wasm")) || statSync(wasm).mtimeMs > newest(pkg)) {
   run("wasm-bindgen", ["--target", "web", "--out-dir", pkg, wasm]);
+  const out = join(pkg, "panowalk_core_bg.wasm");
+  run(process.execPath, [join(root, "node_modules/binaryen/bin/wasm-opt"), "-O3", "--enable-bulk-memory", "--enable-nontrapping-float-to-int", "--enable-sign-ext", "--enable-mutable-globals", "--enable-multivalue", "--enable-reference-types", out, "-o", out]);
 }
 const size = statSync(join(pkg, "panowalk_core_bg.wasm")).size;
 console.log(`[build] wasm-core/pkg/panowalk_core_bg.wasm ${(size / 1024).toFixed(1)} KiB`);

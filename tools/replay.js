@@ -1,8 +1,8 @@
 // Replays a log through the WASM core: motion rows in batches, os_orientation as heading references;
-// the step detector runs on the same rows with the core's attitude of each row.
+// the core's step detector reports steps with the attitude of their row.
 
-import { MotionCore } from "./core.js";
-import { StepCounter } from "../wasm-core/pkg/panowalk_core.js";
+import { MotionCore, STEPS_COLUMN } from "./core.js";
+import { headingOfTravel } from "../wasm-core/pkg/panowalk_core.js";
 import { readLogFile } from "./logfile.js";
 import { writeMotionRow, ROW } from "../web/src/frames.js";
 
@@ -17,9 +17,8 @@ const BATCH = 2048;
  */
 export async function replayLog(path, { method = "fused", headingAid = true, accelSign = 0, stepParams = {}, onWarning } = {}) {
   const core = new MotionCore(method, headingAid, accelSign);
-  const counter = new StepCounter();
-  for (const [k, v] of Object.entries(stepParams)) counter.setParam(k, v);
-  const evStride = StepCounter.eventStride();
+  for (const [k, v] of Object.entries(stepParams)) core.setStepParam(k, v);
+  const evStride = MotionCore.stepStride();
   const detected = [];
   const stride = MotionCore.outputStride();
   const rows = new Float64Array(BATCH * ROW);
@@ -36,12 +35,13 @@ export async function replayLog(path, { method = "fused", headingAid = true, acc
     const batch = rows.subarray(0, n * ROW);
     const est = core.pushBatch(batch);
     chunks.push(est);
-    const quats = new Float64Array(n * 4);
-    for (let i = 0; i < n; i++) quats.set(est.subarray(i * stride, i * stride + 4), i * 4);
-    const ev = counter.pushBatch(batch, quats);
+    const ev = core.takeSteps();
+    // The row a step was reported at: the first whose running count includes it.
     const first = times.length - n;
+    let row = 0;
     for (let i = 0; i < ev.length; i += evStride) {
-      detected.push({ t: ev[i], cadence: ev[i + 1], heading: Number.isFinite(ev[i + 2]) ? ev[i + 2] : null, row: first + ev[i + 3] });
+      while (row < n - 1 && est[row * stride + STEPS_COLUMN] <= detected.length) row++;
+      detected.push({ t: ev[i], cadence: ev[i + 1], heading: Number.isFinite(ev[i + 2]) ? ev[i + 2] : null, row: first + row });
     }
     n = 0;
   };
@@ -96,14 +96,13 @@ export async function replayLog(path, { method = "fused", headingAid = true, acc
     skipped: end?.skipped ?? {},
   };
   core.free();
-  counter.free();
   return result;
 }
 
 /** World heading of travel (degrees clockwise from world +Y) of estimate `i`, or null. */
 export function headingAt(r, i) {
   const o = i * r.stride;
-  const h = StepCounter.headingOfTravel(r.estimates[o], r.estimates[o + 1], r.estimates[o + 2], r.estimates[o + 3]);
+  const h = headingOfTravel(r.estimates[o], r.estimates[o + 1], r.estimates[o + 2], r.estimates[o + 3]);
   return Number.isFinite(h) ? h : null;
 }
 

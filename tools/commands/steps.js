@@ -3,8 +3,7 @@
 
 import { basename } from "node:path";
 import { parseArgs } from "node:util";
-import "../core.js";
-import { StepCounter } from "../../wasm-core/pkg/panowalk_core.js";
+import { MotionCore } from "../core.js";
 import { readLogFile } from "../logfile.js";
 import { writeMotionRow, ROW } from "../../web/src/frames.js";
 import { UsageError } from "../cli-options.js";
@@ -26,9 +25,9 @@ export async function run(args) {
     if (!m || !Number.isFinite(Number(m[2]))) throw new UsageError(`--param takes name=number (got ${p})`);
     params[m[1]] = Number(m[2]);
   }
-  const probe = new StepCounter();
+  const probe = new MotionCore("gyro");
   try {
-    for (const [k, v] of Object.entries(params)) probe.setParam(k, v);
+    for (const [k, v] of Object.entries(params)) probe.setStepParam(k, v);
   } catch (e) {
     throw new UsageError(`--param: ${e.message}`);
   } finally {
@@ -84,14 +83,15 @@ export function motionRows({ t, a }, hz) {
   return rows;
 }
 
-/** Runs the detector (default StepParams unless `params`) over rows; returns the step times. */
+/** Runs the core's detector (default StepParams unless `params`) over rows; returns the step times. */
 export function detectSteps(rows, params = {}) {
-  const c = new StepCounter();
+  const c = new MotionCore("gyro");
   try {
-    for (const [k, v] of Object.entries(params)) c.setParam(k, v);
-    const ev = c.pushBatch(rows, new Float64Array(0));
+    for (const [k, v] of Object.entries(params)) c.setStepParam(k, v);
+    c.pushBatch(rows);
+    const ev = c.takeSteps();
     const out = [];
-    for (let i = 0; i < ev.length; i += StepCounter.eventStride()) out.push(ev[i]);
+    for (let i = 0; i < ev.length; i += MotionCore.stepStride()) out.push(ev[i]);
     return out;
   } finally {
     c.free();

@@ -8,10 +8,14 @@ use crate::integration::Rk4Stepper;
 use crate::params::{Method, Params};
 use crate::rest::RestDetector;
 use crate::sample::{MotionSample, INPUT_STRIDE};
+use crate::steps::{StepDetector, StepEvent};
 use nalgebra::{UnitQuaternion, Vector3};
 
-/// Numbers per estimate in a batch result: `[qw, qx, qy, qz, bx, by, bz, flags]`.
-pub const OUTPUT_STRIDE: usize = 8;
+/// Numbers per estimate in a batch result: `[qw, qx, qy, qz, bx, by, bz, flags, steps]`
+/// (`steps`: the step count so far).
+pub const OUTPUT_STRIDE: usize = 9;
+/// Steps detected but not yet taken with `take_steps` are kept up to this many (oldest dropped).
+pub const MAX_PENDING_STEPS: usize = 1024;
 /// `flags` bits.
 pub const FLAG_REST: u32 = 1;
 pub const FLAG_ACCEL_TRUSTED: u32 = 2;
@@ -30,12 +34,14 @@ pub struct Estimate {
     pub accel_trusted: bool,
     pub initialized: bool,
     pub large_bias: bool,
+    /// Steps detected so far.
+    pub steps: u64,
 }
 
 impl Estimate {
     pub fn write(&self, out: &mut [f64]) {
         let q = self.q.quaternion();
-        out[..OUTPUT_STRIDE].copy_from_slice(&[q.w, q.i, q.j, q.k, self.bias.x, self.bias.y, self.bias.z, self.flags() as f64]);
+        out[..OUTPUT_STRIDE].copy_from_slice(&[q.w, q.i, q.j, q.k, self.bias.x, self.bias.y, self.bias.z, self.flags() as f64, self.steps as f64]);
     }
 
     pub fn flags(&self) -> u32 {
@@ -84,6 +90,8 @@ pub struct MotionCore {
     calibrate_until: f64,
     heading_ref: Option<(f64, UnitQuaternion<f64>)>,
     backwards_run: u32,
+    steps: StepDetector,
+    step_events: Vec<StepEvent>,
     counters: Counters,
     latest: Estimate,
 }
@@ -114,6 +122,8 @@ impl MotionCore {
             calibrate_until: f64::NEG_INFINITY,
             heading_ref: None,
             backwards_run: 0,
+            steps: StepDetector::new(params.steps),
+            step_events: Vec::new(),
             counters: Counters::default(),
             latest: Estimate {
                 q: UnitQuaternion::identity(),
@@ -122,6 +132,7 @@ impl MotionCore {
                 accel_trusted: false,
                 initialized: false,
                 large_bias: false,
+                steps: 0,
             },
         }
     }
@@ -245,7 +256,37 @@ impl MotionCore {
             shown = self.stepper.provisional(&self.q, &bias);
         }
         self.publish(&shown, &bias, rest);
+        self.detect_steps(t, accel.as_ref(), &shown);
         &self.latest
+    }
+
+    /// Steps detected since the last call, oldest first (each with its time, cadence and heading).
+    pub fn take_steps(&mut self) -> Vec<StepEvent> {
+        std::mem::take(&mut self.step_events)
+    }
+
+    /// Sets one step-detector parameter by name and starts the detector afresh (the count stays 0).
+    pub fn set_step_param(&mut self, name: &str, value: f64) -> Result<(), &'static str> {
+        self.params.steps.set(name, value)?;
+        self.steps = StepDetector::new(self.params.steps);
+        Ok(())
+    }
+
+    /// The step detector (count, cadence, whether a walk is going on).
+    pub fn step_detector(&self) -> &StepDetector {
+        &self.steps
+    }
+
+    fn detect_steps(&mut self, t: f64, accel: Option<&Vector3<f64>>, q: &UnitQuaternion<f64>) {
+        let mut ev = self.steps.update(t, accel, q);
+        while let Some(e) = ev {
+            if self.step_events.len() >= MAX_PENDING_STEPS {
+                self.step_events.remove(0);
+            }
+            self.step_events.push(e);
+            ev = self.steps.next_event();
+        }
+        self.latest.steps = self.steps.count();
     }
 
     fn clip_rate(&mut self, g: Vector3<f64>) -> Vector3<f64> {
@@ -349,6 +390,7 @@ impl MotionCore {
             accel_trusted,
             initialized: self.initialized,
             large_bias,
+            steps: self.latest.steps,
         };
     }
 }

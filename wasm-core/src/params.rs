@@ -3,6 +3,7 @@
 use crate::bias::seed::SeedParams;
 use crate::fused::FusedParams;
 use crate::rest::RestParams;
+use crate::steps::StepParams;
 
 /// How the gyro bias is handled.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -58,6 +59,7 @@ pub struct Params {
     pub rest: RestParams,
     pub seed: SeedParams,
     pub fused: FusedParams,
+    pub steps: StepParams,
 }
 
 impl Default for Params {
@@ -73,6 +75,7 @@ impl Default for Params {
             rest: RestParams::default(),
             seed: SeedParams::default(),
             fused: FusedParams::default(),
+            steps: StepParams::default(),
         }
     }
 }

@@ -60,6 +60,37 @@ pub struct StepParams {
     pub max_gap_s: f64,
 }
 
+impl StepParams {
+    /// Sets one field by its Rust name (e.g. "confirm_steps"), for tuning from JavaScript.
+    /// (Messages avoid `format!`: float formatting costs ~20 KiB of WASM.)
+    pub fn set(&mut self, name: &str, value: f64) -> Result<(), &'static str> {
+        if !value.is_finite() {
+            return Err("step parameter values must be finite numbers");
+        }
+        let p = self;
+        match name {
+            "grid_hz" => p.grid_hz = value,
+            "lowpass_hz" => p.lowpass_hz = value,
+            "baseline_tau_s" => p.baseline_tau_s = value,
+            "min_peak_m_s2" => p.min_peak_m_s2 = value,
+            "min_swing_m_s2" => p.min_swing_m_s2 = value,
+            "rel_peak" => p.rel_peak = value,
+            "min_interval_s" => p.min_interval_s = value,
+            "rel_interval" => p.rel_interval = value,
+            "max_interval_s" => p.max_interval_s = value,
+            "confirm_steps" => p.confirm_steps = value.max(1.0) as usize,
+            "confirm_ratio" => p.confirm_ratio = value,
+            "stride_ratio" => p.stride_ratio = value,
+            "fill_ratio" => p.fill_ratio = value,
+            "end_ratio" => p.end_ratio = value,
+            "handling_deg" => p.handling_deg = value,
+            "max_gap_s" => p.max_gap_s = value,
+            _ => return Err("unknown step parameter"),
+        }
+        Ok(())
+    }
+}
+
 impl Default for StepParams {
     fn default() -> Self {
         StepParams {

@@ -36,7 +36,7 @@ impl MotionCore {
         crate::sample::INPUT_STRIDE
     }
 
-    /// Numbers per estimate: `[qw, qx, qy, qz, bx, by, bz, flags]`.
+    /// Numbers per estimate: `[qw, qx, qy, qz, bx, by, bz, flags, steps]`.
     #[wasm_bindgen(js_name = outputStride)]
     pub fn output_stride() -> usize {
         OUTPUT_STRIDE
@@ -66,6 +66,29 @@ impl MotionCore {
     #[wasm_bindgen(js_name = pushHeadingReference)]
     pub fn push_heading_reference(&mut self, t: f64, w: f64, x: f64, y: f64, z: f64, absolute: bool) {
         self.inner.push_heading_reference(t, [w, x, y, z], absolute);
+    }
+
+    /// Steps detected since the last call: `[t, cadence_spm, heading_deg (NaN = none)]` each.
+    #[wasm_bindgen(js_name = takeSteps)]
+    pub fn take_steps(&mut self) -> Vec<f64> {
+        self.inner.take_steps().iter().flat_map(|e| [e.t, e.cadence_spm, e.heading_deg.unwrap_or(f64::NAN)]).collect()
+    }
+
+    /// Sets one step-detector parameter by its Rust name (tuning and tests), e.g. "confirm_steps".
+    #[wasm_bindgen(js_name = setStepParam)]
+    pub fn set_step_param(&mut self, name: &str, value: f64) -> Result<(), JsError> {
+        self.inner.set_step_param(name, value).map_err(JsError::new)
+    }
+
+    /// Numbers per step in `takeSteps`.
+    #[wasm_bindgen(js_name = stepStride)]
+    pub fn step_stride() -> usize {
+        3
+    }
+
+    /// Current cadence in steps/min while walking, else NaN.
+    pub fn cadence(&self) -> f64 {
+        self.inner.step_detector().cadence_spm().unwrap_or(f64::NAN)
     }
 
     /// Starts a "hold still" calibration of `duration_s` seconds.
@@ -113,4 +136,16 @@ impl MotionCore {
     pub fn samples_seen(&self) -> f64 {
         self.inner.counters().samples as f64
     }
+}
+
+/// The heading of travel of an attitude `[w, x, y, z]` (device → z-up world): degrees clockwise
+/// from world +Y of the direction the phone faces (`steps::heading_of_travel`), NaN if none.
+#[wasm_bindgen(js_name = headingOfTravel)]
+pub fn heading_of_travel(w: f64, x: f64, y: f64, z: f64) -> f64 {
+    let v = nalgebra::Quaternion::new(w, x, y, z);
+    let n = v.norm();
+    if !(n.is_finite() && n > 0.5) {
+        return f64::NAN;
+    }
+    crate::steps::heading_of_travel(&nalgebra::UnitQuaternion::new_unchecked(v / n)).unwrap_or(f64::NAN)
 }

@@ -33,29 +33,7 @@ impl StepCounter {
     /// (Errors avoid `format!` of floats and `{:?}`: they cost ~20 KiB of WASM.)
     #[wasm_bindgen(js_name = setParam)]
     pub fn set_param(&mut self, name: &str, value: f64) -> Result<(), JsError> {
-        let p = &mut self.params;
-        if !value.is_finite() {
-            return Err(JsError::new("step parameter values must be finite numbers"));
-        }
-        match name {
-            "grid_hz" => p.grid_hz = value,
-            "lowpass_hz" => p.lowpass_hz = value,
-            "baseline_tau_s" => p.baseline_tau_s = value,
-            "min_peak_m_s2" => p.min_peak_m_s2 = value,
-            "min_swing_m_s2" => p.min_swing_m_s2 = value,
-            "rel_peak" => p.rel_peak = value,
-            "min_interval_s" => p.min_interval_s = value,
-            "rel_interval" => p.rel_interval = value,
-            "max_interval_s" => p.max_interval_s = value,
-            "confirm_steps" => p.confirm_steps = value.max(1.0) as usize,
-            "confirm_ratio" => p.confirm_ratio = value,
-            "stride_ratio" => p.stride_ratio = value,
-            "fill_ratio" => p.fill_ratio = value,
-            "end_ratio" => p.end_ratio = value,
-            "handling_deg" => p.handling_deg = value,
-            "max_gap_s" => p.max_gap_s = value,
-            _ => return Err(JsError::new(&["unknown step parameter ", name].concat())),
-        }
+        self.params.set(name, value).map_err(JsError::new)?;
         self.inner = StepDetector::new(self.params);
         Ok(())
     }
@@ -79,18 +57,6 @@ impl StepCounter {
             }
         }
         out
-    }
-
-    /// `steps::heading_of_travel` of an attitude `[w, x, y, z]`: degrees clockwise from world +Y,
-    /// NaN when the pose has no forward direction.
-    #[wasm_bindgen(js_name = headingOfTravel)]
-    pub fn heading_of_travel(w: f64, x: f64, y: f64, z: f64) -> f64 {
-        let v = Quaternion::new(w, x, y, z);
-        let n = v.norm();
-        if !(n.is_finite() && n > 0.5) {
-            return f64::NAN;
-        }
-        crate::steps::heading_of_travel(&UnitQuaternion::new_unchecked(v / n)).unwrap_or(f64::NAN)
     }
 
     /// Steps reported so far.
