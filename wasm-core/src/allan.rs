@@ -132,6 +132,7 @@ pub fn noise_figures(curve: &[AllanPoint]) -> NoiseFigures {
 pub struct AllanRecorder {
     duration_s: f64,
     rates: [Vec<f64>; 3],
+    sum: Vector3<f64>,
     t_first: Option<f64>,
     t_last: f64,
 }
@@ -149,6 +150,7 @@ impl AllanRecorder {
         AllanRecorder {
             duration_s: d,
             rates: [Vec::new(), Vec::new(), Vec::new()],
+            sum: Vector3::zeros(),
             t_first: None,
             t_last: f64::NEG_INFINITY,
         }
@@ -165,6 +167,7 @@ impl AllanRecorder {
         for (axis, v) in self.rates.iter_mut().zip(rate.iter()) {
             axis.push(*v);
         }
+        self.sum += rate;
     }
 
     /// Seconds recorded / duration, 0..1.
@@ -201,12 +204,7 @@ impl AllanRecorder {
 
     /// Mean rate per axis over the recording, rad/s (the static bias when the phone was still).
     pub fn mean(&self) -> Vector3<f64> {
-        let n = self.samples().max(1) as f64;
-        Vector3::new(
-            self.rates[0].iter().sum::<f64>() / n,
-            self.rates[1].iter().sum::<f64>() / n,
-            self.rates[2].iter().sum::<f64>() / n,
-        )
+        self.sum / self.samples().max(1) as f64
     }
 }
 

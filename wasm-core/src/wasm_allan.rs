@@ -1,44 +1,44 @@
 //! The JavaScript face of `crate::allan`: free functions for a series, and `AllanCheck` for the
 //! app's "hold still" sensor check. Curves come back flat: `[tau_s, adev, tau_s, adev, …]`.
+//! Plain loops rather than iterator adapters: they cost less WASM (size budget).
 
 use crate::allan::{self, AllanPoint, AllanRecorder};
 use nalgebra::Vector3;
 use wasm_bindgen::prelude::*;
 
 fn flat(curve: &[AllanPoint]) -> Vec<f64> {
-    curve.iter().flat_map(|p| [p.tau_s, p.adev]).collect()
+    let mut out = Vec::with_capacity(2 * curve.len());
+    for p in curve {
+        out.push(p.tau_s);
+        out.push(p.adev);
+    }
+    out
 }
 
-/// `[arw_rad_sqrt_s, bias_instability_rad_s, bias_instability_tau_s]`.
-fn figures(curve: &[AllanPoint]) -> Vec<f64> {
+/// Appends `[arw_rad_sqrt_s, bias_instability_rad_s, bias_instability_tau_s]`.
+fn push_figures(out: &mut Vec<f64>, curve: &[AllanPoint]) {
     let f = allan::noise_figures(curve);
-    vec![
-        f.arw_rad_sqrt_s,
-        f.bias_instability_rad_s,
-        f.bias_instability_tau_s,
-    ]
+    out.extend_from_slice(&[f.arw_rad_sqrt_s, f.bias_instability_rad_s, f.bias_instability_tau_s]);
+}
+
+fn octave_curve(rates: &[f64], tau0_s: f64) -> Vec<AllanPoint> {
+    allan::allan_deviation(rates, tau0_s, &allan::octave_clusters(rates.len()))
 }
 
 /// Overlapping Allan deviation of `rates` (uniformly sampled every `tau0_s` s) over octave
 /// cluster sizes 1, 2, 4, … ≤ n/4: `[tau_s, adev, …]`, adev in the unit of `rates`.
 #[wasm_bindgen(js_name = allanDeviation)]
 pub fn allan_deviation(rates: &[f64], tau0_s: f64) -> Vec<f64> {
-    flat(&allan::allan_deviation(
-        rates,
-        tau0_s,
-        &allan::octave_clusters(rates.len()),
-    ))
+    flat(&octave_curve(rates, tau0_s))
 }
 
 /// Noise figures of `rates` (rad/s) sampled every `tau0_s`:
 /// `[arw_rad_sqrt_s, bias_instability_rad_s, bias_instability_tau_s]` (NaN when too short).
 #[wasm_bindgen(js_name = allanFigures)]
 pub fn allan_figures(rates: &[f64], tau0_s: f64) -> Vec<f64> {
-    figures(&allan::allan_deviation(
-        rates,
-        tau0_s,
-        &allan::octave_clusters(rates.len()),
-    ))
+    let mut out = Vec::with_capacity(3);
+    push_figures(&mut out, &octave_curve(rates, tau0_s));
+    out
 }
 
 /// Collects `duration_s` seconds of still gyro samples, then gives per-axis curves and figures.
@@ -51,9 +51,7 @@ pub struct AllanCheck {
 impl AllanCheck {
     #[wasm_bindgen(constructor)]
     pub fn new(duration_s: f64) -> AllanCheck {
-        AllanCheck {
-            inner: AllanRecorder::new(duration_s),
-        }
+        AllanCheck { inner: AllanRecorder::new(duration_s) }
     }
 
     /// One sample: t in s, rate in rad/s (device axes; NaN = missing, skipped).
@@ -87,11 +85,16 @@ impl AllanCheck {
 
     /// Per axis x, y, z: `[arw_rad_sqrt_s, bias_instability_rad_s, bias_instability_tau_s]`, 9 numbers.
     pub fn figures(&self) -> Vec<f64> {
-        (0..3).flat_map(|a| figures(&self.inner.curve(a))).collect()
+        let mut out = Vec::with_capacity(9);
+        for axis in 0..3 {
+            push_figures(&mut out, &self.inner.curve(axis));
+        }
+        out
     }
 
     /// Mean rate per axis, rad/s: the phone's static gyro offset while it lay still.
     pub fn mean(&self) -> Vec<f64> {
-        self.inner.mean().as_slice().to_vec()
+        let m = self.inner.mean();
+        vec![m.x, m.y, m.z]
     }
 }
