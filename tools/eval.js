@@ -11,7 +11,7 @@ export const T0_OFFSET_S = 2;
 const quat = ([w, x, y, z]) => new Quaternion(x, y, z, w);
 
 /** Index of the last time ≤ t in a sorted array, or −1. */
-function lastAtOrBefore(times, t) {
+export function lastAtOrBefore(times, t) {
   let lo = 0;
   let hi = times.length - 1;
   let best = -1;

@@ -3,26 +3,13 @@
 // the true turn. `panowalk report` and tests/seed360.test.js use it.
 
 import { Quaternion, Vector3 } from "three";
+import { lastAtOrBefore } from "./eval.js";
 
 const DEG = 180 / Math.PI;
 const AXES = { x: new Vector3(1, 0, 0), y: new Vector3(0, 1, 0), z: new Vector3(0, 0, 1) };
 
 const quat = (a, o = 0) => new Quaternion(a[o + 1], a[o + 2], a[o + 3], a[o]);
 
-/** Index of the last time ≤ t (−1 if none) in a sorted array. */
-function lastAtOrBefore(times, t) {
-  let lo = 0;
-  let hi = times.length - 1;
-  let best = -1;
-  while (lo <= hi) {
-    const mid = (lo + hi) >> 1;
-    if (times[mid] <= t) {
-      best = mid;
-      lo = mid + 1;
-    } else hi = mid - 1;
-  }
-  return best;
-}
 
 /**
  * Error rotation of a turn: e = d_true⁻¹ · d_est, with d = q(before)⁻¹ · q(after) in the device
