@@ -10,7 +10,6 @@ import { join } from "node:path";
 import { parseArgs } from "node:util";
 import AHRS from "ahrs";
 import { MotionCore } from "../core.js";
-import { StepCounter } from "../../wasm-core/pkg/panowalk_core.js";
 import { ROW } from "../../web/src/frames.js";
 import { appJsSize, wasmSize } from "../check-size.js";
 import { benchRows, DEFAULT_LOG, ROOT, writeRowsFile } from "./data.js";
@@ -51,25 +50,15 @@ function once(fn) {
 // Keeps results alive so that no engine can drop the work.
 let sink = 0;
 
-function wasmBatch(method, withSteps) {
+/** The core as the app runs it: batches, then the steps they produced (the detector is inside). */
+function wasmBatch(method) {
   return () => {
     const core = new MotionCore(method, true, 0);
-    const steps = withSteps ? new StepCounter() : null;
-    const stride = MotionCore.outputStride();
-    const quats = new Float64Array(BATCH * 4);
     for (let o = 0; o < rows.length; o += BATCH * ROW) {
-      const batch = rows.subarray(o, Math.min(rows.length, o + BATCH * ROW));
-      const est = core.pushBatch(batch);
-      if (steps) {
-        // as web/src/pipeline.js: each row's attitude copied for the step detector
-        const n = batch.length / ROW;
-        for (let i = 0; i < n; i++) for (let k = 0; k < 4; k++) quats[4 * i + k] = est[stride * i + k];
-        sink += steps.pushBatch(batch, n === BATCH ? quats : quats.subarray(0, n * 4)).length;
-      }
-      sink += est[est.length - 8];
+      const est = core.pushBatch(rows.subarray(o, Math.min(rows.length, o + BATCH * ROW)));
+      sink += est[est.length - 1] + core.takeSteps().length;
     }
     core.free();
-    steps?.free();
   };
 }
 
@@ -82,6 +71,7 @@ function wasmSingle(method) {
       core.readEstimate(out);
       sink += out[0];
     }
+    sink += core.takeSteps().length;
     core.free();
   };
 }
@@ -101,10 +91,9 @@ function madgwick() {
 // Rounds: every contender once per round, so that a load change on the machine hits all of them;
 // each figure is the minimum over the rounds.
 const js = {
-  wasm_full_batch_ns: wasmBatch("fused", true),
-  wasm_fused_batch_ns: wasmBatch("fused", false),
-  wasm_gyro_batch_ns: wasmBatch("gyro", false),
-  wasm_fused_single_ns: wasmSingle("fused"),
+  wasm_full_batch_ns: wasmBatch("fused"),
+  wasm_gyro_batch_ns: wasmBatch("gyro"),
+  wasm_full_single_ns: wasmSingle("fused"),
   js_madgwick_ahrs_ns: madgwick,
   js_rk4_ns: () => (sink += rk4Integrate(rows, ROW)[0]),
 };
@@ -129,7 +118,6 @@ for (let round = 0; round < REPEATS; round++) {
     }
     const n = JSON.parse(run.stdout.trim().split("\n").at(-1));
     r.native_full_ns = Math.min(r.native_full_ns ?? Infinity, n.full_ns);
-    r.native_fused_ns = Math.min(r.native_fused_ns ?? Infinity, n.fused_ns);
     r.native_gyro_ns = Math.min(r.native_gyro_ns ?? Infinity, n.gyro_ns);
   }
 }
@@ -155,18 +143,16 @@ if (!values["no-browser"]) {
 
 const ns = (x) => (Number.isFinite(x) ? `${x.toFixed(0).padStart(6)} ns/sample` : "          -");
 const x = (v) => (Number.isFinite(v) ? `${v.toFixed(2)}×` : "-");
-console.log(`core, WASM in Node, batch (fused + steps) ${ns(r.wasm_full_batch_ns)}   (target ≤ 300)`);
-console.log(`core, WASM in Node, batch (fused only)    ${ns(r.wasm_fused_batch_ns)}`);
-console.log(`core, WASM in Node, batch (gyro RK4 only) ${ns(r.wasm_gyro_batch_ns)}`);
-console.log(`core, WASM in Node, single push (fused)   ${ns(r.wasm_fused_single_ns)}`);
-console.log(`core, native (fused + steps)              ${ns(r.native_full_ns)}`);
-console.log(`core, native (fused only)                 ${ns(r.native_fused_ns)}`);
-console.log(`core, native (gyro RK4 only)              ${ns(r.native_gyro_ns)}`);
-console.log(`npm ahrs 1.3.3 Madgwick (IMU), JS         ${ns(r.js_madgwick_ahrs_ns)}`);
-console.log(`plain-JS RK4 gyro integration             ${ns(r.js_rk4_ns)}`);
+console.log(`core, WASM in Node, batch (fused + steps)  ${ns(r.wasm_full_batch_ns)}   (target ≤ 300)`);
+console.log(`core, WASM in Node, batch (gyro + steps)   ${ns(r.wasm_gyro_batch_ns)}`);
+console.log(`core, WASM in Node, single push (fused)    ${ns(r.wasm_full_single_ns)}`);
+console.log(`core, native (fused + steps)               ${ns(r.native_full_ns)}`);
+console.log(`core, native (gyro + steps)                ${ns(r.native_gyro_ns)}`);
+console.log(`npm ahrs 1.3.3 Madgwick (IMU), JS          ${ns(r.js_madgwick_ahrs_ns)}`);
+console.log(`plain-JS RK4 gyro integration              ${ns(r.js_rk4_ns)}`);
 console.log(`WASM / native (full)        ${x(r.ratio_wasm_native)}   (target ≤ 1.5×)`);
 console.log(`WASM full / JS Madgwick     ${x(r.ratio_wasm_js_madgwick)}   (target ≤ 0.5×: twice as fast)`);
-console.log(`WASM gyro / plain-JS RK4    ${x(r.ratio_wasm_js_rk4)}`);
+console.log(`WASM gyro / plain-JS RK4    ${x(r.ratio_wasm_js_rk4)}   (the core's gyro method also runs rest, sign and step detection)`);
 const kib = (b) => (b === null ? "-" : `${(b / 1024).toFixed(1)} KiB`);
 console.log(`wasm ${kib(r.wasm_bytes)}, gzip ${kib(r.wasm_gzip_bytes)} (budget 60 KiB); app JS gzip ${kib(r.app_js_gzip_bytes)} (budget 200 KiB)`);
 if (sink === 0.123456789) console.log(""); // uses the sink
