@@ -6,7 +6,8 @@ use crate::frames::AccelSign;
 use crate::fused::FusedFilter;
 use crate::integration::Rk4Stepper;
 use crate::params::{Method, Params};
-use crate::rest::RestDetector;
+use crate::rest::{RestDetector, StillDelay};
+use crate::decay::Decay;
 use crate::sample::{MotionSample, INPUT_STRIDE};
 use crate::steps::{StepDetector, StepEvent};
 use nalgebra::{UnitQuaternion, Vector3};
@@ -79,6 +80,12 @@ pub struct MotionCore {
     sign: AccelSign,
     stepper: Rk4Stepper,
     rest: RestDetector,
+    /// Gyro samples on their way to the bias estimators, confirmed still or not.
+    still_delay: StillDelay,
+    /// Low-passed gyro over confirmed rest samples: the bias measurement of `fused`.
+    rest_mean: Option<Vector3<f64>>,
+    rest_mean_s: f64,
+    rest_decay: Decay,
     estimator: Estimator,
     /// Committed attitude (the stepper may hold one more interval).
     q: UnitQuaternion<f64>,
@@ -113,6 +120,10 @@ impl MotionCore {
             sign,
             stepper: Rk4Stepper::new(params.max_gap_s),
             rest: RestDetector::new(params.rest),
+            still_delay: StillDelay::new(params.rest_lag_s),
+            rest_mean: None,
+            rest_mean_s: 0.0,
+            rest_decay: Decay::new(params.rest.lp_tau_s),
             estimator,
             q: UnitQuaternion::identity(),
             initialized: false,
@@ -332,10 +343,24 @@ impl MotionCore {
     }
 
     fn integrate(&mut self, t: f64, dt: f64, g: Vector3<f64>, rest: bool, calibrating: bool) {
-        match &mut self.estimator {
-            Estimator::Gyro | Estimator::Fused(_) => {}
-            Estimator::Static(s) => s.update(dt, &g, self.rest.still_now() || calibrating),
-            Estimator::Seed(s) => s.update(dt, &g, rest),
+        self.still_delay.push(t, dt, g, self.rest.still_now(), rest);
+        let mut rest_confirmed = false;
+        while let Some(r) = self.still_delay.pop(t, calibrating) {
+            match &mut self.estimator {
+                Estimator::Gyro => {}
+                Estimator::Static(s) => s.update(r.dt, &r.gyro, r.still),
+                Estimator::Seed(s) => s.update(r.dt, &r.gyro, r.rest),
+                Estimator::Fused(_) if r.rest => {
+                    crate::rest::low_pass(&mut self.rest_mean, &r.gyro, r.dt, &mut self.rest_decay);
+                    self.rest_mean_s += r.dt;
+                }
+                Estimator::Fused(_) => {
+                    self.rest_mean = None;
+                    self.rest_mean_s = 0.0;
+                }
+            }
+            // The mean is a measurement once it has averaged over its own time constant.
+            rest_confirmed = r.rest && self.rest_mean_s >= self.params.rest.lp_tau_s;
         }
         let bias = self.bias();
         let adv = self.stepper.push(t, g, &bias, &mut self.q);
@@ -346,10 +371,8 @@ impl MotionCore {
             f.predict(&self.q, adv.h, (g - bias).norm());
             if self.initialized {
                 f.correct_tilt(&mut self.q, adv.h, rest);
-                if rest {
-                    if let Some(mean) = self.rest.gyro_mean() {
-                        f.correct_rest_bias(&mut self.q, &mean, adv.h, calibrating);
-                    }
+                if let (true, Some(mean)) = (rest_confirmed, self.rest_mean) {
+                    f.correct_rest_bias(&mut self.q, &mean, adv.h, calibrating);
                 }
                 if let Some((t_ref, q_ref)) = self.heading_ref {
                     if (t - t_ref).abs() < 0.25 {
@@ -363,6 +386,9 @@ impl MotionCore {
     fn on_gap(&mut self, seconds: f64) {
         self.counters.gaps += 1;
         self.rest.reset();
+        self.still_delay.clear();
+        self.rest_mean = None;
+        self.rest_mean_s = 0.0;
         if let Estimator::Fused(f) = &mut self.estimator {
             f.on_gap(seconds);
         }

@@ -56,6 +56,9 @@ pub struct Params {
     pub static_window_s: f64,
     /// Accelerometer sign: 0 = decide from the data (default), +1 or −1 = fixed.
     pub accel_sign: f64,
+    /// Gyro samples reach the bias estimators this late, and count as still only if the phone
+    /// stayed still that long after them, s. Default 0.3.
+    pub rest_lag_s: f64,
     pub rest: RestParams,
     pub seed: SeedParams,
     pub fused: FusedParams,
@@ -72,6 +75,7 @@ impl Default for Params {
             init_window_s: 0.5,
             static_window_s: 2.0,
             accel_sign: 0.0,
+            rest_lag_s: 0.3,
             rest: RestParams::default(),
             seed: SeedParams::default(),
             fused: FusedParams::default(),

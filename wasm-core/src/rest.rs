@@ -4,6 +4,7 @@
 
 use crate::decay::Decay;
 use nalgebra::Vector3;
+use std::collections::VecDeque;
 
 /// Tuning of [`RestDetector`].
 #[derive(Clone, Copy, Debug)]
@@ -94,6 +95,65 @@ impl RestDetector {
     }
 }
 
+/// A gyro sample let through by [`StillDelay`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Released {
+    pub t: f64,
+    pub dt: f64,
+    pub gyro: Vector3<f64>,
+    /// Still (instantaneously) at the sample and for `lag_s` after it.
+    pub still: bool,
+    /// At rest at the sample and still for `lag_s` after it.
+    pub rest: bool,
+}
+
+/// Holds gyro samples back `lag_s`, then lets them through with whether the phone stayed still
+/// after them. The first samples of a motion pass a rest detector before it notices; held back,
+/// they never reach the bias estimators as "still".
+#[derive(Clone, Debug)]
+pub struct StillDelay {
+    lag_s: f64,
+    held: VecDeque<(Released, bool)>,
+    last_motion_t: f64,
+}
+
+impl StillDelay {
+    /// Most samples held (400 Hz × 0.3 s fits); beyond, the oldest leave unconfirmed.
+    const CAPACITY: usize = 256;
+
+    pub fn new(lag_s: f64) -> Self {
+        StillDelay { lag_s, held: VecDeque::with_capacity(32), last_motion_t: f64::NEG_INFINITY }
+    }
+
+    /// Takes the sample at `t`, `dt` after the previous, with the detector's view of it.
+    pub fn push(&mut self, t: f64, dt: f64, gyro: Vector3<f64>, still_now: bool, rest: bool) {
+        if !still_now {
+            self.last_motion_t = t;
+        }
+        if self.held.len() >= Self::CAPACITY {
+            self.held.pop_front();
+        }
+        self.held.push_back((Released { t, dt, gyro, still: still_now, rest }, false));
+    }
+
+    /// The next sample at least `lag_s` older than `now`, confirmed against what came after it.
+    /// `known_still` (a calibration the user holds still for) confirms it whatever happened.
+    pub fn pop(&mut self, now: f64, known_still: bool) -> Option<Released> {
+        let &(front, _) = self.held.front()?;
+        if front.t > now - self.lag_s {
+            return None;
+        }
+        self.held.pop_front();
+        let quiet_since = self.last_motion_t < front.t;
+        Some(Released { still: known_still || (front.still && quiet_since), rest: known_still || (front.rest && quiet_since), ..front })
+    }
+
+    /// Drops what is held (after a gap).
+    pub fn clear(&mut self) {
+        self.held.clear();
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -108,6 +168,24 @@ mod tests {
         }
         assert!(r.rest());
         assert!((r.gyro_mean().unwrap() - bias).norm() < 0.002);
+    }
+
+    #[test]
+    fn delay_withholds_the_samples_just_before_a_motion() {
+        let mut d = StillDelay::new(0.3);
+        let mut out = Vec::new();
+        for k in 0..120 {
+            let t = k as f64 / 60.0;
+            let moving = t >= 1.5;
+            d.push(t, 1.0 / 60.0, Vector3::zeros(), !moving, !moving);
+            while let Some(r) = d.pop(t, false) {
+                out.push(r);
+            }
+        }
+        let confirmed_last = out.iter().filter(|r| r.rest).map(|r| r.t).fold(0.0, f64::max);
+        assert!(confirmed_last < 1.5 - 0.29, "last confirmed sample {confirmed_last}");
+        assert!(out.iter().filter(|r| r.t < 1.1).all(|r| r.rest));
+        assert!(out.windows(2).all(|w| w[0].t < w[1].t), "in order");
     }
 
     #[test]
