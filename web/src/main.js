@@ -12,7 +12,7 @@ import { DeviceMotionSource } from "./sensors/motion.js";
 import { requestMotionPermission, secureContextProblem } from "./sensors/permissions.js";
 import { readScreenAngle, watchScreenAngle } from "./sensors/screen.js";
 import { watchOrientation } from "./sensors/orientation.js";
-import { loadTour, navigatorGoTo, sceneById, TourNavigator } from "./scenes/tour-source.js";
+import { loadTour, sceneById, TourNavigator } from "./scenes/tour-source.js";
 import { SceneManager } from "./scenes/scenes.js";
 import { readLog, Replayer } from "./replay/replayer.js";
 import { Recorder, download } from "./replay/recorder.js";
@@ -131,9 +131,9 @@ function onScene(scene) {
 
 async function goTo(id) {
   const from = scenes.current?.id;
-  if (app.navigator) navigatorGoTo(app.navigator, app.tour, id);
+  app.navigator?.goTo(id);
   const ok = await scenes.show(id, performance.now());
-  if (!ok && from && app.navigator) navigatorGoTo(app.navigator, app.tour, from); // stay where the person is
+  if (!ok && from) app.navigator?.goTo(from); // stay where the person is
 }
 
 /**
@@ -161,7 +161,7 @@ function onStep(step) {
 
 async function showSwitch(sw) {
   const ok = await scenes.show(sw.to, performance.now());
-  if (!ok) navigatorGoTo(app.navigator, app.tour, sw.from); // image failed: stay, and keep walking from here
+  if (!ok) app.navigator.goTo(sw.from); // image failed: stay, and keep walking from here
 }
 
 // ---- attitude sources -------------------------------------------------------------------------

@@ -34,10 +34,3 @@ export function imageUrl(scene, base) {
   if (new URL(url).origin !== location.origin) throw new Error(`its image ${scene.image} is on another origin; only same-origin images are loaded`);
   return url;
 }
-
-/** Moves the navigator to a scene chosen by a tap (not by walking). */
-export function navigatorGoTo(nav, tour, id) {
-  // TourNavigator has no public method for this yet: set its scene and start the run afresh.
-  nav.scene = sceneById(tour, id);
-  nav.run = { to: null, n: 0, lastT: -Infinity };
-}
