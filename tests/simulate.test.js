@@ -10,7 +10,11 @@ import { Quaternion, Vector3 } from "three";
 import { prepare, records, writeSimulation } from "../tools/simulate/index.js";
 import { createRng } from "../tools/simulate/rng.js";
 import { parsePath } from "../tools/simulate/path.js";
-import { biasCoefficient } from "../tools/simulate/allan.js";
+import "../tools/core.js";
+import { allanFigures } from "../wasm-core/pkg/panowalk_core.js";
+
+/** Bias coefficient of a still window: the minimum of its Allan deviation (the core's allan.rs). */
+const biasCoefficient = (x, dt) => allanFigures(Float64Array.from(x), dt)[1];
 import { bearingOf } from "../tools/simulate/motion.js";
 import { readLogFile } from "../tools/logfile.js";
 import { writeMotionRow, ROW } from "../web/src/frames.js";

@@ -64,7 +64,7 @@ export function evaluate(replay, { maxDt = 0.05 } = {}) {
   return {
     n: drift.length,
     driftRmse: rms(drift),
-    driftMax: Math.max(...drift),
+    driftMax: drift.reduce((m, d) => Math.max(m, d), 0),
     inclinationRmse: rms(incl),
     headingRmse: rms(heading),
     series,
