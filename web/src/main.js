@@ -380,6 +380,8 @@ async function main() {
     start: (s) => pipeline.core.calibrate(s),
     progress: () => pipeline.core.calibrationProgress(),
     bias: () => [pipeline.estimate[4], pipeline.estimate[5], pipeline.estimate[6]],
+    available: () => app.source !== "drag",
+    startSensors: start,
   });
 
   $("start-button").addEventListener("click", start);

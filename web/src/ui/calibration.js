@@ -5,8 +5,15 @@ const SECONDS = 4;
 const R2D = 180 / Math.PI;
 
 export class CalibrationPanel {
-  constructor(el, { start, progress, bias }) {
+  /** available(): whether motion samples flow (live sensors or a replay); startSensors(): the Start tap. */
+  constructor(el, { start, progress, bias, available = () => true, startSensors = () => {} }) {
     this.el = el;
+    this.available = available;
+    this.sensorsButton = el.querySelector(".calib-sensors");
+    this.sensorsButton.addEventListener("click", () => {
+      this.close();
+      startSensors();
+    });
     this.start = start;
     this.progress = progress;
     this.bias = bias;
@@ -17,10 +24,17 @@ export class CalibrationPanel {
   }
 
   open() {
-    this.start(SECONDS);
-    this.active = true;
     this.el.hidden = false;
     this.bar.value = 0;
+    const can = this.available();
+    this.sensorsButton.hidden = can;
+    if (!can) {
+      this.active = false;
+      this.text.textContent = "Calibration needs the motion sensors. Start them, then tap Calibrate again.";
+      return;
+    }
+    this.start(SECONDS);
+    this.active = true;
     this.text.textContent = `Hold the phone still for ${SECONDS} s…`;
   }
 
