@@ -3,6 +3,7 @@
 
 import test from "node:test";
 import assert from "node:assert/strict";
+import { readFileSync } from "node:fs";
 import { readFile } from "node:fs/promises";
 import { LogReader } from "../../web/src/log.js";
 import { buildOnce, launch, serve, skipReason, waitState } from "./harness.js";
@@ -170,6 +171,12 @@ test("live sensors: calibration, recenter, gyro off, and the recorder's log", { 
   assert.ok(Math.abs(motion[10].rotationRate.alpha - 1.1) < 0.051, `rotationRate in deg/s (${motion[10].rotationRate.alpha})`);
   assert.ok(Math.abs(motion[10].accelerationIncludingGravity.y - 9.8) < 0.051);
   assert.ok(events.some((e) => e?.type === "screen" && e.angle === 0), "the screen angle is recorded");
+
+  // The recording replays through the app (Replay button, the file chooser path).
+  await page.setInputFiles("#replay-file", await download.path().then((p) => ({ name: "recorded.jsonl", mimeType: "application/jsonl", buffer: readFileSync(p) })));
+  const replayed = await waitState(page, (s) => s.source === "replay" && s.replay?.done, null, 60_000);
+  assert.equal(replayed.error, null);
+  assert.ok(replayed.samples >= motion.length - 1, `replayed ${replayed.samples} of ${motion.length} motion lines`);
 });
 
 test("live sensors: events stopping shows a note, and the view follows again when they resume", { skip: skip ?? false, timeout: 120_000 }, async (t) => {
