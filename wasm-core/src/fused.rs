@@ -311,7 +311,9 @@ impl FusedFilter {
         if self.large_bias || self.since_init_s < self.params.settle_s || h <= 0.0 {
             return;
         }
-        let c = (after * before.inverse()).scaled_axis() / h;
+        // Corrections are small: the rotation vector is twice the quaternion's imaginary part.
+        let d = after * before.inverse();
+        let c = d.imag() * (2.0 * d.w.signum() / h);
         let k = self.decays.correction.gain(h);
         self.correction_rate += (Vector2::new(c.x, c.y) - self.correction_rate) * k;
         if self.correction_rate.norm() > self.params.large_bias_rate {

@@ -16,6 +16,7 @@
 //! `StepEvent::t` is the time of the step itself. No I/O and no clock; it never panics on NaN,
 //! infinities, huge values or backwards time.
 
+use crate::decay::Decay;
 use nalgebra::{UnitQuaternion, Vector3};
 
 /// Tuning of [`StepDetector`]. Values out of a sane range (or not finite) fall back to the default.
@@ -222,7 +223,11 @@ pub struct StepDetector {
     intervals: Recent<f64, PERIOD_HISTORY>,
     /// (time, height) of recent candidate peaks.
     peaks: Recent<(f64, f64), PEAK_HISTORY>,
-    heading: Option<f64>,
+    /// The core's latest attitude, for the heading of travel of a peak.
+    attitude: UnitQuaternion<f64>,
+    /// Baseline low-pass gain per grid step.
+    baseline_alpha: f64,
+    gravity_decay: Decay,
     /// Accelerometer low-passed with `GRAVITY_TAU_S` (device frame), and the directions of the
     /// last two steps: a fast change means the phone is being handled, not carried.
     gravity: Vector3<f64>,
@@ -276,7 +281,9 @@ impl StepDetector {
             last_step_t: f64::NEG_INFINITY,
             intervals: Recent::new(0.0),
             peaks: Recent::new((0.0, 0.0)),
-            heading: None,
+            attitude: UnitQuaternion::identity(),
+            baseline_alpha: 1.0 - (-h / p.baseline_tau_s.max(h)).exp(),
+            gravity_decay: Decay::new(GRAVITY_TAU_S),
             gravity: Vector3::new(0.0, 0.0, STANDARD_GRAVITY),
             step_down: Recent::new(Vector3::zeros()),
             events: Vec::new(),
@@ -309,10 +316,10 @@ impl StepDetector {
     pub fn update(&mut self, t: f64, accel: Option<&Vector3<f64>>, q: &UnitQuaternion<f64>) -> Option<StepEvent> {
         if let Some(a) = accel {
             if t.is_finite() && a.iter().all(|c| c.is_finite()) {
-                self.heading = heading_of_travel(q);
+                self.attitude = *q;
                 let dt = self.last.map_or(0.0, |(t0, _)| (t - t0).clamp(0.0, 1.0));
                 let a = if a.norm() > MAX_ACCEL { a * (MAX_ACCEL / a.norm()) } else { *a };
-                self.gravity += (a - self.gravity) * (1.0 - (-dt / GRAVITY_TAU_S).exp());
+                self.gravity += (a - self.gravity) * self.gravity_decay.gain(dt);
                 self.feed(t, a.norm());
             }
         }
@@ -380,8 +387,7 @@ impl StepDetector {
             self.baseline = m0;
             self.prev = [0.0; 2];
         }
-        let alpha = 1.0 - (-self.h / self.params.baseline_tau_s.max(self.h)).exp();
-        self.baseline += (m - self.baseline) * alpha;
+        self.baseline += (m - self.baseline) * self.baseline_alpha;
         let y = self.lp.step(m) - self.baseline;
         let [y2, y1] = self.prev;
         if y1 > y2 && y1 >= y {
@@ -414,7 +420,7 @@ impl StepDetector {
             return;
         }
         self.valley = y;
-        let new = Candidate { t, peak: y, heading: self.heading, down: self.gravity.normalize() };
+        let new = Candidate { t, peak: y, heading: heading_of_travel(&self.attitude), down: self.gravity.normalize() };
         match self.candidate {
             Some(c) if t - c.t <= self.spacing() => {
                 if y > c.peak {
