@@ -66,4 +66,26 @@ test("permissions and missing sensors", { skip, timeout: 300_000 }, async (t) =>
     await page.mouse.wheel(0, 400);
     await waitState(page, (s) => s.fov > 80, null, LOAD);
   });
+
+  await t.test("touch: one finger drags the view, two fingers pinch the field of view", async () => {
+    const context = await launch({ hasTouch: true });
+    t.after(() => context.close());
+    const page = await context.newPage();
+    await page.goto(`${server.url}/`);
+    await waitState(page, (s) => s.ready && s.scene === "south", null, LOAD);
+    await page.click("#drag-only");
+    const cdp = await context.newCDPSession(page);
+    const touch = (type, points) => cdp.send("Input.dispatchTouchEvent", { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
+    await touch("touchStart", [[400, 300]]);
+    for (let x = 400; x <= 560; x += 20) await touch("touchMove", [[x, 300]]);
+    await touch("touchEnd", []);
+    const dragged = await page.evaluate(() => window.panowalk.state());
+    assert.ok(dragged.yaw < -15, `dragging right 160 px turns the view left (${dragged.yaw}°)`);
+    await touch("touchStart", [[350, 300], [450, 300]]);
+    for (let d = 50; d <= 150; d += 10) await touch("touchMove", [[400 - d, 300], [400 + d, 300]]);
+    await touch("touchEnd", []);
+    const pinched = await page.evaluate(() => window.panowalk.state());
+    assert.ok(pinched.fov < 40, `spreading two fingers zooms in (fov ${pinched.fov}°)`);
+    assert.equal(pinched.scene, "south", "a pinch is not a tap");
+  });
 });
