@@ -148,9 +148,10 @@ impl StillDelay {
         Some(Released { still: known_still || (front.still && quiet_since), rest: known_still || (front.rest && quiet_since), ..front })
     }
 
-    /// Drops what is held (after a gap).
+    /// Drops what is held and what was seen (after a gap, or when the clock restarts).
     pub fn clear(&mut self) {
         self.held.clear();
+        self.last_motion_t = f64::NEG_INFINITY;
     }
 }
 
