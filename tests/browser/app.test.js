@@ -190,7 +190,7 @@ test("browser app", { skip, timeout: 600_000 }, async (t) => {
   });
 });
 
-// Kept in the file for the size check in the report: the real photos are large on purpose.
+// The real-photo tests above are only worth something if the photos are the full 4096×2048 ones.
 test("the real panoramas are the 4096×2048 originals", { skip }, () => {
   const b = readFileSync(join(REAL_PANORAMAS, "alma.jpg"));
   // JPEG SOF0/SOF2 marker: height and width after the precision byte.
