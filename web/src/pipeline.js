@@ -1,8 +1,9 @@
-// One path from motion events to the newest attitude: live sensors and replayed logs both call
-// motion()/screen()/orientation(); the frame loop calls flush() once, which hands the batch to
-// the core. Also keeps the sample rate and forwards every event to the recorder if one listens.
+// One path from motion events to the newest attitude and steps: live sensors and replayed logs
+// both call motion()/screen()/orientation(); the frame loop calls flush() once, which hands the
+// batch to the core (attitude, bias, rest and steps). Also keeps the sample rate and forwards
+// every event to the recorder if one listens.
 
-import { MotionCore, StepCounter } from "../../wasm-core/pkg/panowalk_core.js";
+import { MotionCore } from "../../wasm-core/pkg/panowalk_core.js";
 import { writeMotionRow, ROW } from "./frames.js";
 
 const MAX_ROWS = 4096; // a replay at high speed can bring many rows per frame
@@ -19,9 +20,7 @@ export class MotionPipeline {
     this.method = method;
     this.rows = new Float64Array(MAX_ROWS * ROW);
     this.views = []; // cached subarray views by row count, so flushing allocates no view
-    this.quats = new Float64Array(MAX_ROWS * 4); // the core's attitude per row, for the step detector
-    this.quatViews = [];
-    this.stepStride = StepCounter.eventStride();
+    this.stepStride = MotionCore.stepStride();
     this.n = 0;
     this.estimate = new Float64Array(MotionCore.outputStride());
     this.times = new Float64Array(RATE_WINDOW);
@@ -36,9 +35,7 @@ export class MotionPipeline {
   /** A fresh core (time starts over: a replay after live sensors, or a second replay). */
   reset() {
     this.core?.free();
-    this.steps?.free();
     this.core = new MotionCore(this.method, true, 0);
-    this.steps = new StepCounter();
     this.n = 0;
     this.timeCount = 0;
     this.samples = 0;
@@ -89,10 +86,8 @@ export class MotionPipeline {
     const out = this.core.pushBatch(view); // the core returns one estimate per row; keep the newest
     const stride = this.estimate.length;
     for (let i = 0; i < stride; i++) this.estimate[i] = out[out.length - stride + i];
-    for (let i = 0; i < this.n; i++) for (let k = 0; k < 4; k++) this.quats[4 * i + k] = out[stride * i + k];
-    const quats = (this.quatViews[this.n] ??= this.quats.subarray(0, this.n * 4));
-    const evs = this.steps.pushBatch(view, quats);
     this.n = 0;
+    const evs = this.core.takeSteps(); // the core's step detector ran on the same rows
     for (let i = 0; i + this.stepStride <= evs.length; i += this.stepStride) {
       const step = { t: evs[i], cadence: evs[i + 1], heading: evs[i + 2] }; // heading: deg clockwise from world +Y, NaN = none
       for (const fn of this.listeners.step) fn(step);
@@ -114,11 +109,11 @@ export class MotionPipeline {
   }
 
   stepCount() {
-    return this.steps.count();
+    return this.estimate.length > 8 ? this.estimate[8] : 0;
   }
 
   cadence() {
-    return this.steps.cadence();
+    return this.core.cadence();
   }
 
   rest() {
