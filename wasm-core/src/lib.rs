@@ -1,4 +1,4 @@
-//! PanoWalk motion core: phone attitude (and, later, steps) from DeviceMotion samples.
+//! PanoWalk motion core: phone attitude, gyro bias and steps from DeviceMotion samples.
 //!
 //! Plain Rust types, no I/O and no clock; `wasm` is a thin wasm-bindgen facade over [`MotionCore`].
 
@@ -15,7 +15,6 @@ pub mod sample;
 pub mod steps;
 mod wasm;
 mod wasm_allan;
-mod wasm_steps;
 
 pub use crate::core::{Estimate, MotionCore, OUTPUT_STRIDE};
 pub use crate::params::{Method, Params};
