@@ -93,7 +93,7 @@ impl Default for FusedParams {
             gyro_scale_noise: 0.01,
             bias_walk: 3e-4,
             bias_init: 0.15f64.to_radians(),
-            large_bias_init: 3f64.to_radians(),
+            large_bias_init: 2f64.to_radians(),
             bias_max: 0.6,
             accel_tau_s: 0.5,
             tilt_noise: 0.05,
