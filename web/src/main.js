@@ -16,6 +16,7 @@ import { loadTour, sceneById, TourNavigator } from "./scenes/tour-source.js";
 import { SceneManager } from "./scenes/scenes.js";
 import { readLog, Replayer } from "./replay/replayer.js";
 import { Recorder, download } from "./replay/recorder.js";
+import { RecordingStore } from "./replay/store.js";
 import { Messages } from "./ui/messages.js";
 import { Hud } from "./ui/hud.js";
 import { CalibrationPanel } from "./ui/calibration.js";
@@ -40,6 +41,7 @@ const app = {
   navigator: null,
   replayer: null,
   recorder: null,
+  store: null,
   frames: 0,
   anchored: false, // tour frame anchored to the current attitude source
   lastStep: null,
@@ -82,6 +84,7 @@ function state() {
     fading: viewer ? viewer.fading() : false,
     replay: app.replayer ? { done: app.replayer.done, progress: app.replayer.progress() } : null,
     recording: app.recorder !== null,
+    recordingProgress: app.recorder?.progress() ?? null,
     calibration: calibration ? { active: calibration.active, progress: pipeline.core.calibrationProgress(), text: calibration.text.textContent } : null,
     lastStep: app.lastStep,
     note: app.note,
@@ -90,7 +93,8 @@ function state() {
     frames: app.frames,
   };
 }
-window.panowalk = { state };
+// state() for tests and the curious; recordingText() is the log being recorded, as it would download.
+window.panowalk = { state, recordingText: () => app.recorder?.text() ?? null };
 
 // ---- tour -------------------------------------------------------------------------------------
 
@@ -260,12 +264,15 @@ function toggleGyro() {
 function toggleRecord() {
   const btn = $("record");
   if (!app.recorder) {
-    app.recorder = new Recorder({
-      source: "PanoWalk recorder",
-      userAgent: navigator.userAgent, // metadata for the log only, never used for decisions
-      motion: "recorded in the app",
-      notes: `screen angle at start ${pipeline.angle()}°`,
-    });
+    app.recorder = new Recorder(
+      {
+        source: "PanoWalk recorder",
+        userAgent: navigator.userAgent, // metadata for the log only, never used for decisions
+        motion: "recorded in the app",
+        notes: `screen angle at start ${pipeline.angle()}°`,
+      },
+      app.store,
+    );
     pipeline.recorder = app.recorder;
     app.recorder.screen(performance.now() / 1000, pipeline.angle());
     btn.setAttribute("aria-pressed", "true");
@@ -279,7 +286,33 @@ function toggleRecord() {
   btn.textContent = "● Rec";
   const stamp = new Date().toISOString().replace(/[:.]/g, "-").slice(0, 19);
   download(rec.blob(), `panowalk-${stamp}.jsonl`);
+  rec.close();
   messages.show("record", `Saved ${rec.count} events (${rec.seconds().toFixed(1)} s) as a download. Nothing was sent anywhere.`, "info");
+}
+
+/** Recordings a reload, crash or killed tab left in the store: offer each for download. */
+async function offerLeftRecordings() {
+  app.store = await RecordingStore.open();
+  if (!app.store) return;
+  for (const s of await app.store.sessions()) {
+    const key = `left-${s.session}`;
+    const when = new Date(s.savedAt).toLocaleString();
+    const drop = async () => {
+      await app.store.remove(s.session);
+      messages.hide(key);
+    };
+    messages.show(key, `A recording from ${when} (${Math.ceil(s.bytes / 1024)} KB) was not saved as a file.`, "warn", [
+      {
+        label: "Download",
+        run: async () => {
+          const text = await app.store.text(s.session);
+          download(new Blob([text], { type: "application/jsonl" }), `panowalk-recovered-${s.session}.jsonl`);
+          await drop();
+        },
+      },
+      { label: "Discard", run: drop },
+    ]);
+  }
 }
 
 function onTap(x, y) {
@@ -339,6 +372,7 @@ function frame(now) {
 // ---- boot -------------------------------------------------------------------------------------
 
 async function main() {
+  offerLeftRecordings().catch(() => {});
   try {
     await init({ module_or_path: wasmUrl });
   } catch (e) {

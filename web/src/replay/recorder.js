@@ -1,17 +1,35 @@
-// Records the session as a DeviceMotion log (LOG_FORMAT.md) in memory and offers it as a file
-// download. Nothing is sent anywhere.
+// Records the session as a DeviceMotion log (LOG_FORMAT.md) and offers it as a file download.
+// Nothing is sent anywhere. With a RecordingStore the lines also go to IndexedDB as they come
+// (every FLUSH_MS, and when the page is hidden), so a reload, a crash or a killed tab loses at most
+// the last moment; the next visit offers what was left.
 
 import { formatEvent, header } from "../log.js";
 
 const r1 = (v) => (typeof v === "number" && Number.isFinite(v) ? v : null);
 const xyz = (a) => (a ? { x: r1(a.x), y: r1(a.y), z: r1(a.z) } : null);
 
+/** How often the lines recorded so far are written to the store, ms. */
+export const FLUSH_MS = 250;
+
 export class Recorder {
-  constructor(fields) {
+  /** `store`: a RecordingStore or null (then the recording lives in memory only). */
+  constructor(fields, store = null) {
     this.lines = [formatEvent(header(fields))];
     this.count = 0;
     this.t0 = null;
     this.tLast = null;
+    this.store = store;
+    this.session = `rec-${Date.now()}-${Math.random().toString(36).slice(2, 8)}`;
+    this.seq = 0;
+    this.flushedLines = 0;
+    this.writing = Promise.resolve();
+    if (store) {
+      this.timer = setInterval(() => this.flush(), FLUSH_MS);
+      this.onHide = () => document.visibilityState === "hidden" && this.flush();
+      document.addEventListener("visibilitychange", this.onHide);
+      addEventListener("pagehide", this.onHide);
+      this.flush();
+    }
   }
 
   push(ev) {
@@ -19,6 +37,42 @@ export class Recorder {
     this.tLast = ev.t;
     this.lines.push(formatEvent(ev));
     this.count++;
+  }
+
+  /** Writes the lines not yet stored; chunks are written one after another, in order. */
+  flush() {
+    if (!this.store || this.flushedLines === this.lines.length) return this.writing;
+    const from = this.flushedLines;
+    const to = this.lines.length;
+    this.flushedLines = to;
+    const text = this.lines.slice(from, to).join("");
+    const seq = this.seq++;
+    this.writing = this.writing
+      .then(() => this.store.append(this.session, seq, text))
+      .catch(() => {
+        this.flushedLines = Math.min(this.flushedLines, from); // try again next time
+      });
+    return this.writing;
+  }
+
+  /** Lines recorded and lines safely stored. */
+  progress() {
+    return { lines: this.lines.length, stored: this.store ? this.flushedLines : 0 };
+  }
+
+  /** The whole log as text. */
+  text() {
+    return this.lines.join("");
+  }
+
+  /** Stops writing; `keep` false also removes the stored copy (once it was downloaded). */
+  async close({ keep = false } = {}) {
+    if (!this.store) return;
+    clearInterval(this.timer);
+    document.removeEventListener("visibilitychange", this.onHide);
+    removeEventListener("pagehide", this.onHide);
+    await this.flush();
+    if (!keep) await this.store.remove(this.session);
   }
 
   // DeviceMotionEvent members are platform objects: JSON.stringify would see {} (copy the fields).

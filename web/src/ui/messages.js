@@ -7,7 +7,8 @@ export class Messages {
     this.lastError = null;
   }
 
-  /** Shows (or replaces) message `key`. level: "info" | "warn" | "error". action: {label, run}. */
+  /** Shows (or replaces) message `key`. level: "info" | "warn" | "error". action: {label, run}
+   * or a list of them. */
   show(key, text, level = "info", action = null) {
     this.hide(key);
     const el = document.createElement("div");
@@ -17,11 +18,11 @@ export class Messages {
     const span = document.createElement("span");
     span.textContent = text;
     el.append(span);
-    if (action) {
+    for (const a of action ? [action].flat() : []) {
       const b = document.createElement("button");
       b.type = "button";
-      b.textContent = action.label;
-      b.addEventListener("click", () => action.run());
+      b.textContent = a.label;
+      b.addEventListener("click", () => a.run());
       el.append(b);
     }
     const close = document.createElement("button");
