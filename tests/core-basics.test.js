@@ -89,3 +89,29 @@ test("iOS-inverted accelerometer is detected from the data and gives the same at
   const dot = Math.abs(qa.reduce((s, v, i) => s + v * qb[i], 0));
   assert.ok(dot > Math.cos((0.5 * Math.PI) / 180 / 2), `attitudes differ: ${qa} vs ${qb}`);
 });
+
+test("pushBatchLatest and takeStepsInto give what pushBatch and takeSteps give, without new arrays", async () => {
+  const { readLogFile } = await import("../tools/logfile.js");
+  const { writeMotionRow } = await import("../web/src/frames.js");
+  const list = [];
+  for await (const ev of readLogFile(fixture("sim-walk.jsonl.gz"))) if (ev.type === "motion") list.push(ev);
+  const data = new Float64Array(list.length * 7);
+  list.forEach((ev, i) => writeMotionRow(data, i * 7, ev.t, ev));
+  const k = MotionCore.outputStride();
+  const a = new MotionCore("fused");
+  const b = new MotionCore("fused");
+  const latest = new Float64Array(k);
+  const buf = new Float64Array(2 * MotionCore.stepStride()); // small on purpose: steps stay queued
+  const stepsA = [];
+  const stepsB = [];
+  for (let i = 0; i < list.length; i += 100) {
+    const rows = data.subarray(i * 7, Math.min(list.length, i + 100) * 7);
+    const all = a.pushBatch(rows);
+    stepsA.push(...a.takeSteps());
+    b.pushBatchLatest(rows, latest);
+    assert.deepEqual(Array.from(latest), Array.from(all.subarray(all.length - k)));
+    for (let n; (n = b.takeStepsInto(buf)) > 0; ) stepsB.push(...buf.subarray(0, n * MotionCore.stepStride()));
+  }
+  assert.ok(stepsA.length / MotionCore.stepStride() >= 6, `${stepsA.length / 3} steps on the simulated walk`);
+  assert.deepEqual(stepsB, stepsA);
+});

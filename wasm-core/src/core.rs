@@ -276,6 +276,12 @@ impl MotionCore {
         std::mem::take(&mut self.step_events)
     }
 
+    /// Up to `max` of the steps not yet taken, oldest first.
+    pub fn drain_steps(&mut self, max: usize) -> std::vec::Drain<'_, StepEvent> {
+        let n = max.min(self.step_events.len());
+        self.step_events.drain(..n)
+    }
+
     /// Sets one step-detector parameter by name and starts the detector afresh (the count stays 0).
     pub fn set_step_param(&mut self, name: &str, value: f64) -> Result<(), &'static str> {
         self.params.steps.set(name, value)?;

@@ -49,6 +49,16 @@ impl MotionCore {
         std::mem::take(&mut self.out)
     }
 
+    /// Runs a batch of rows and writes only the newest estimate into `out` (`outputStride`
+    /// numbers): what a frame loop needs, with nothing allocated on the JavaScript side.
+    #[wasm_bindgen(js_name = pushBatchLatest)]
+    pub fn push_batch_latest(&mut self, rows: &[f64], out: &mut [f64]) {
+        for row in rows.chunks_exact(crate::sample::INPUT_STRIDE) {
+            self.inner.push(&MotionSample::from_row(row));
+        }
+        self.read_estimate(out);
+    }
+
     /// Takes one sample; read the result with the getters or `estimate()`.
     pub fn push(&mut self, t: f64, gx: f64, gy: f64, gz: f64, ax: f64, ay: f64, az: f64) {
         self.inner.push(&MotionSample::from_row(&[t, gx, gy, gz, ax, ay, az]));
@@ -78,6 +88,18 @@ impl MotionCore {
     #[wasm_bindgen(js_name = setStepParam)]
     pub fn set_step_param(&mut self, name: &str, value: f64) -> Result<(), JsError> {
         self.inner.set_step_param(name, value).map_err(JsError::new)
+    }
+
+    /// As `takeSteps`, into `out`; returns how many steps were written (the rest stay queued).
+    #[wasm_bindgen(js_name = takeStepsInto)]
+    pub fn take_steps_into(&mut self, out: &mut [f64]) -> usize {
+        let mut n = 0;
+        let room = out.len() / 3;
+        for (chunk, e) in out.chunks_exact_mut(3).zip(self.inner.drain_steps(room)) {
+            chunk.copy_from_slice(&[e.t, e.cadence_spm, e.heading_deg.unwrap_or(f64::NAN)]);
+            n += 1;
+        }
+        n
     }
 
     /// Numbers per step in `takeSteps`.

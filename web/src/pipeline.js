@@ -23,6 +23,7 @@ export class MotionPipeline {
     this.stepStride = MotionCore.stepStride();
     this.n = 0;
     this.estimate = new Float64Array(MotionCore.outputStride());
+    this.stepBuffer = new Float64Array(64 * this.stepStride);
     this.times = new Float64Array(RATE_WINDOW);
     this.timeCount = 0;
     this.screenAngle = 0;
@@ -83,14 +84,16 @@ export class MotionPipeline {
   flush() {
     if (this.n === 0) return false;
     const view = (this.views[this.n] ??= this.rows.subarray(0, this.n * ROW));
-    const out = this.core.pushBatch(view); // the core returns one estimate per row; keep the newest
-    const stride = this.estimate.length;
-    for (let i = 0; i < stride; i++) this.estimate[i] = out[out.length - stride + i];
+    this.core.pushBatchLatest(view, this.estimate); // the newest estimate, into our own buffer
     this.n = 0;
-    const evs = this.core.takeSteps(); // the core's step detector ran on the same rows
-    for (let i = 0; i + this.stepStride <= evs.length; i += this.stepStride) {
-      const step = { t: evs[i], cadence: evs[i + 1], heading: evs[i + 2] }; // heading: deg clockwise from world +Y, NaN = none
-      for (const fn of this.listeners.step) fn(step);
+    // The core's step detector ran on the same rows; steps are rare, so an object per step is fine.
+    const evs = this.stepBuffer;
+    for (let n; (n = this.core.takeStepsInto(evs)) > 0; ) {
+      for (let i = 0; i < n * this.stepStride; i += this.stepStride) {
+        const step = { t: evs[i], cadence: evs[i + 1], heading: evs[i + 2] }; // heading: deg clockwise from world +Y, NaN = none
+        for (const fn of this.listeners.step) fn(step);
+      }
+      if (n * this.stepStride < evs.length) break;
     }
     return true;
   }
