@@ -208,3 +208,26 @@ test("goTo moves without walking and restarts the run", () => {
   assert.equal(nav.onStep({ t: 1.5, heading: 90 }), null); // bearing 135 → east, but a new run
   assert.equal(nav.goTo("nowhere"), null);
 });
+
+test("credit: the tour's, or a scene's own; anchorTo ties any heading to any bearing", () => {
+  const { tour, warnings } = parseTour(
+    JSON.stringify({
+      version: 1,
+      start: "a",
+      credit: "Photos: the tour's",
+      scenes: [
+        { id: "a", image: "a.jpg", links: [{ to: "b", bearing: 90 }] },
+        { id: "b", image: "b.jpg", credit: "Photo <b>B</b>", links: [] },
+      ],
+    }),
+    "t.json",
+  );
+  assert.deepEqual(warnings.filter((w) => /credit/.test(w)), []);
+  assert.equal(tour.scenes[0].credit, "Photos: the tour's");
+  assert.equal(tour.scenes[1].credit, "Photo <b>B</b>");
+  const nav = new TourNavigator(tour);
+  assert.ok(nav.anchorTo(30, 100));
+  assert.equal(nav.bearing(30), 100);
+  assert.equal(nav.bearing(300), 10);
+  assert.equal(nav.anchorTo(NaN, 0), false);
+});

@@ -37,7 +37,6 @@ const app = {
   error: null,
   note: null,
   tour: null,
-  credits: new Map(),
   navigator: null,
   replayer: null,
   recorder: null,
@@ -106,12 +105,11 @@ async function openTour(url) {
     fail(e.message);
     return false;
   }
-  const { tour, errors, warnings, raw } = loaded;
+  const { tour, errors, warnings } = loaded;
   if (errors.length) messages.show("tour-warn", `Tour problems (the rest works): ${errors.join("; ")}`, "warn");
   for (const w of warnings) console.warn(w);
   scenes.setTour(tour, loaded.base);
   app.tour = tour;
-  app.credits = new Map((raw.scenes ?? []).map((s) => [s?.id, typeof s?.credit === "string" ? s.credit : raw.credit]));
   app.navigator = new TourNavigator(tour);
   $("tour-title").textContent = tour.title || "";
   setAnchor(angles.yaw, sceneById(tour, tour.start).startBearing);
@@ -120,8 +118,7 @@ async function openTour(url) {
 
 function onScene(scene) {
   $("scene-title").textContent = scene.title;
-  const credit = app.credits.get(scene.id);
-  $("credit").textContent = typeof credit === "string" ? credit : "";
+  $("credit").textContent = scene.credit ?? "";
   const bar = $("links");
   bar.replaceChildren();
   for (const l of scene.links) {
@@ -146,7 +143,7 @@ async function goTo(id) {
  */
 function setAnchor(cameraYawDeg, bearingDeg) {
   scenes.setAnchor(cameraYawDeg, bearingDeg);
-  if (app.navigator) app.navigator.anchor(sceneById(app.tour, app.tour.start).startBearing + scenes.anchor);
+  if (app.navigator) app.navigator.anchorTo(scenes.anchor, 0);
 }
 
 /** Tour bearing (deg) the person is looking towards, drag included. */

@@ -6,9 +6,9 @@ export const TOUR_VERSION = 1;
 /** Each scene's links split the circle into regions of ±this many degrees (the study's four 90° regions). */
 export const DEFAULT_HALF_WIDTH_DEG = 45;
 
-const SCENE_KEYS = new Set(["id", "title", "image", "northOffset", "startBearing", "position", "links"]);
+const SCENE_KEYS = new Set(["id", "title", "image", "northOffset", "startBearing", "position", "links", "credit"]);
 const LINK_KEYS = new Set(["to", "bearing", "distance"]);
-const TOUR_KEYS = new Set(["version", "title", "start", "scenes"]);
+const TOUR_KEYS = new Set(["version", "title", "start", "scenes", "credit"]);
 const HTML = /<\s*\/?\s*[a-z!][^>]*>|&[a-z]+;|&#\d+;/i;
 
 const isNum = (v) => typeof v === "number" && Number.isFinite(v);
@@ -51,6 +51,7 @@ export function parseTour(json, sourceName = "tour.json") {
   for (const k of Object.keys(data)) if (!TOUR_KEYS.has(k)) warn(k, "unknown key, ignored");
   if (data.version !== TOUR_VERSION) err("version", `must be ${TOUR_VERSION} (got ${show(data.version)})`);
   const title = text(data.title, "title", "", err);
+  const credit = text(data.credit, "credit", "", err);
 
   const scenes = [];
   const ids = new Set();
@@ -69,6 +70,7 @@ export function parseTour(json, sourceName = "tour.json") {
     scenes.push({
       id: s.id,
       title: text(s.title, `${where}.title`, s.id, err),
+      credit: text(s.credit, `${where}.credit`, credit, err),
       image,
       northOffset: wrap180(angle(s.northOffset, `${where}.northOffset`, 0, err)),
       startBearing: wrap360(angle(s.startBearing, `${where}.startBearing`, 0, err)),
@@ -127,7 +129,7 @@ export function parseTour(json, sourceName = "tour.json") {
     start = fallback;
   }
   if (scenes.length === 0) return { tour: null, errors, warnings };
-  return { tour: { version: TOUR_VERSION, title, start, scenes }, errors, warnings };
+  return { tour: { version: TOUR_VERSION, title, credit, start, scenes }, errors, warnings };
 }
 
 function text(v, where, fallback, err) {
@@ -235,8 +237,13 @@ export class TourNavigator {
 
   /** Anchors the tour's frame: the phone's world heading now faces the start scene's startBearing. */
   anchor(worldHeading) {
-    if (!isNum(worldHeading)) return false;
-    this.offset = wrap360(sceneById(this.tour, this.tour.start).startBearing - worldHeading);
+    return this.anchorTo(worldHeading, sceneById(this.tour, this.tour.start).startBearing);
+  }
+
+  /** Anchors the tour's frame so that world heading `worldHeading` faces tour bearing `bearing`. */
+  anchorTo(worldHeading, bearing) {
+    if (!isNum(worldHeading) || !isNum(bearing)) return false;
+    this.offset = wrap360(bearing - worldHeading);
     return true;
   }
 
