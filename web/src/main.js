@@ -20,6 +20,7 @@ import { RecordingStore } from "./replay/store.js";
 import { Messages } from "./ui/messages.js";
 import { Hud } from "./ui/hud.js";
 import { CalibrationPanel } from "./ui/calibration.js";
+import { SensorCheckPanel } from "./ui/sensor-check.js";
 import { registerServiceWorker } from "./pwa/register.js";
 
 const $ = (id) => document.getElementById(id);
@@ -47,7 +48,7 @@ const app = {
 };
 const camQ = { x: 0, y: 0, z: 0, w: 1 };
 const angles = { yaw: 0, pitch: 0, roll: 0 };
-let viewer, pipeline, scenes, motion, controls, hud, calibration;
+let viewer, pipeline, scenes, motion, controls, hud, calibration, sensorCheck;
 
 function fail(message) {
   app.error = message;
@@ -84,6 +85,7 @@ function state() {
     replay: app.replayer ? { done: app.replayer.done, progress: app.replayer.progress() } : null,
     recording: app.recorder !== null,
     recordingProgress: app.recorder?.progress() ?? null,
+    sensorCheck: sensorCheck ? { active: sensorCheck.active, progress: sensorCheck.check?.progress() ?? 0, text: sensorCheck.text.textContent, curve: sensorCheck.plot.childElementCount > 0 } : null,
     calibration: calibration ? { active: calibration.active, progress: pipeline.core.calibrationProgress(), text: calibration.text.textContent } : null,
     lastStep: app.lastStep,
     note: app.note,
@@ -362,6 +364,7 @@ function frame(now) {
   }
   viewer.render(camQ, view.fov, now);
   calibration.update();
+  sensorCheck?.update(pipeline.rest());
   hud.update(now, state); // builds the snapshot only when it redraws
   app.frames++;
 }
@@ -421,6 +424,8 @@ async function main() {
   $("gyro").addEventListener("click", toggleGyro);
   $("hud-toggle").addEventListener("click", () => hud.toggle());
   $("calibrate").addEventListener("click", () => calibration.open());
+  sensorCheck = new SensorCheckPanel($("check"), pipeline, { available: () => pipeline.samples > 0 });
+  $("sensor-check").addEventListener("click", () => sensorCheck.open());
   $("record").addEventListener("click", toggleRecord);
   wireDrop();
   const insecure = secureContextProblem();
