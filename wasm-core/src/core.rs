@@ -86,6 +86,9 @@ pub struct MotionCore {
     rest_mean: Option<Vector3<f64>>,
     rest_mean_s: f64,
     rest_decay: Decay,
+    /// Integration time and largest rate since the filter last ran.
+    filter_h: f64,
+    filter_rate: f64,
     estimator: Estimator,
     /// Committed attitude (the stepper may hold one more interval).
     q: UnitQuaternion<f64>,
@@ -123,6 +126,8 @@ impl MotionCore {
             still_delay: StillDelay::new(params.rest_lag_s),
             rest_mean: None,
             rest_mean_s: 0.0,
+            filter_h: 0.0,
+            filter_rate: 0.0,
             rest_decay: Decay::new(params.rest.lp_tau_s),
             estimator,
             q: UnitQuaternion::identity(),
@@ -374,11 +379,21 @@ impl MotionCore {
             return;
         }
         if let Estimator::Fused(f) = &mut self.estimator {
-            f.predict(&self.q, adv.h, (g - bias).norm());
+            // The attitude moves every RK4 step; the filter runs every `filter_interval_s` on the
+            // steps since (the cost of an 8-state update, not of accuracy, set the interval).
+            self.filter_h += adv.h;
+            self.filter_rate = self.filter_rate.max((g - bias).norm());
+            if self.filter_h < self.params.filter_interval_s && !adv.gap {
+                return;
+            }
+            let (h, rate) = (self.filter_h, self.filter_rate);
+            self.filter_h = 0.0;
+            self.filter_rate = 0.0;
+            f.predict(&self.q, h, rate);
             if self.initialized {
-                f.correct_tilt(&mut self.q, adv.h, rest);
+                f.correct_tilt(&mut self.q, h, rest);
                 if let (true, Some(mean)) = (rest_confirmed, self.rest_mean) {
-                    f.correct_rest_bias(&mut self.q, &mean, adv.h, calibrating);
+                    f.correct_rest_bias(&mut self.q, &mean, h, calibrating);
                 }
                 if let Some((t_ref, q_ref)) = self.heading_ref {
                     if (t - t_ref).abs() < 0.25 {
