@@ -59,7 +59,8 @@ test("record, reload without stopping, recover, download: the same log", { skip:
   assert.equal(events[0].type, "header");
   assert.ok(events.filter((e) => e?.type === "motion").length > 100, "motion lines");
 
-  // Downloaded once, it is gone from the store: the next visit offers nothing.
+  // Downloaded once, it is gone from the store (the offer closes when it is): the next visit offers nothing.
+  await page.waitForSelector("#messages button:has-text('Download')", { state: "detached", timeout: 10_000 });
   await page.reload();
   await waitState(page, (s) => s.ready, null, 60_000);
   await page.waitForTimeout(1000);
