@@ -66,6 +66,21 @@ export function constantRate(t0, t1, rampUp, rate, rampDown = rampUp) {
   };
 }
 
+/** Index of the last segment (sorted by t0) with t0 ≤ t, or −1. */
+function lastStarted(segs, t) {
+  let lo = 0;
+  let hi = segs.length - 1;
+  let k = -1;
+  while (lo <= hi) {
+    const mid = (lo + hi) >> 1;
+    if (segs[mid].t0 <= t) {
+      k = mid;
+      lo = mid + 1;
+    } else hi = mid - 1;
+  }
+  return k;
+}
+
 /**
  * Sum of smooth steps {t0, t1, delta} that do not overlap (sorted by t0): a sequence of moves,
  * evaluated in O(log n).
@@ -80,16 +95,7 @@ export function stepSequence(segments) {
   return {
     segments: segs,
     at(t) {
-      let lo = 0;
-      let hi = segs.length - 1;
-      let k = -1; // last segment with t0 ≤ t
-      while (lo <= hi) {
-        const mid = (lo + hi) >> 1;
-        if (segs[mid].t0 <= t) {
-          k = mid;
-          lo = mid + 1;
-        } else hi = mid - 1;
-      }
+      const k = lastStarted(segs, t);
       if (k < 0) return [0, 0, 0];
       const s = segs[k];
       if (t >= s.t1) return [before[k + 1], 0, 0];
@@ -181,16 +187,7 @@ export function rateSequence(moves) {
   for (const s of segs) before.push(before[before.length - 1] + s.track.total);
   return {
     at(t) {
-      let lo = 0;
-      let hi = segs.length - 1;
-      let k = -1;
-      while (lo <= hi) {
-        const mid = (lo + hi) >> 1;
-        if (segs[mid].t0 <= t) {
-          k = mid;
-          lo = mid + 1;
-        } else hi = mid - 1;
-      }
+      const k = lastStarted(segs, t);
       if (k < 0) return [0, 0, 0];
       if (t >= segs[k].t1) return [before[k + 1], 0, 0];
       const [v, d1, d2] = segs[k].track.at(t);
