@@ -193,3 +193,33 @@ export async function compareWithPanorama(page, png, imageUrl, { centreYaw = 0, 
     { b64: png.toString("base64"), imageUrl, centreYaw, fov, points },
   );
 }
+
+/**
+ * The usual test set-up: the app built, served (serve's options) and a browser context (launch's
+ * options), both closed when test `t` ends. Resolves {server, context}.
+ */
+export async function openApp(t, { serveOptions = {}, launchOptions = {} } = {}) {
+  buildOnce();
+  const server = await serve(serveOptions);
+  const context = await launch(launchOptions);
+  t.after(async () => {
+    await context.close();
+    await server.close();
+  });
+  return { server, context };
+}
+
+/**
+ * CDP motion-sensor emulation for `page` (PLATFORM.md §6.2b): `enable(on)` switches the
+ * accelerometer, linear-acceleration and gyroscope overrides; `read(type, reading)` sets one.
+ */
+export async function motionSensors(context, page) {
+  const cdp = await context.newCDPSession(page);
+  const enable = async (on = true) => {
+    for (const type of ["accelerometer", "linear-acceleration", "gyroscope"]) {
+      await cdp.send("Emulation.setSensorOverrideEnabled", { enabled: on, type, ...(on ? { metadata: { available: true } } : {}) });
+    }
+  };
+  const read = (type, reading) => cdp.send("Emulation.setSensorOverrideReadings", { type, reading });
+  return { cdp, enable, read };
+}

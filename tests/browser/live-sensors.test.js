@@ -6,7 +6,7 @@ import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { readFile } from "node:fs/promises";
 import { LogReader } from "../../web/src/log.js";
-import { buildOnce, launch, serve, skipReason, waitState } from "./harness.js";
+import { motionSensors, openApp, skipReason, waitState } from "./harness.js";
 
 const skip = skipReason();
 const RATE = 0.5; // rad/s about the vertical
@@ -26,17 +26,11 @@ const wrap180 = (d) => ((((d + 180) % 360) + 360) % 360) - 180;
 const xyz = ([x, y, z], k = 1) => ({ xyz: { x: x * k, y: y * k, z: z * k } });
 
 test("live sensors: the camera turns by the angle the phone turned", { skip: skip ?? false, timeout: 240_000 }, async (t) => {
-  buildOnce();
-  const server = await serve();
-  const context = await launch({ viewport: null }); // our own device metrics below, not Playwright's
-  t.after(async () => {
-    await context.close();
-    await server.close();
-  });
+  const { server, context } = await openApp(t, { launchOptions: { viewport: null } }); // our own device metrics below, not Playwright's
   for (const pose of POSES) {
     await t.test(`${pose.name}${pose.query ?? ""}`, async (st) => {
       const page = await context.newPage();
-      const cdp = await context.newCDPSession(page);
+      const { cdp, enable, read } = await motionSensors(context, page);
       await cdp.send("Emulation.setDeviceMetricsOverride", {
         width: pose.w,
         height: pose.h,
@@ -44,10 +38,7 @@ test("live sensors: the camera turns by the angle the phone turned", { skip: ski
         mobile: true,
         screenOrientation: { type: pose.type, angle: pose.angle },
       });
-      for (const type of ["accelerometer", "linear-acceleration", "gyroscope"]) {
-        await cdp.send("Emulation.setSensorOverrideEnabled", { enabled: true, type, metadata: { available: true } });
-      }
-      const read = (type, reading) => cdp.send("Emulation.setSensorOverrideReadings", { type, reading });
+      await enable();
       await read("accelerometer", xyz(pose.up, G));
       await read("linear-acceleration", xyz([0, 0, 0]));
       await read("gyroscope", xyz([0, 0, 0]));
@@ -98,19 +89,10 @@ test("live sensors: the camera turns by the angle the phone turned", { skip: ski
 });
 
 test("live sensors: calibration, recenter, gyro off, and the recorder's log", { skip: skip ?? false, timeout: 240_000 }, async (t) => {
-  buildOnce();
-  const server = await serve();
-  const context = await launch({ acceptDownloads: true });
-  t.after(async () => {
-    await context.close();
-    await server.close();
-  });
+  const { server, context } = await openApp(t, { launchOptions: { acceptDownloads: true } });
   const page = await context.newPage();
-  const cdp = await context.newCDPSession(page);
-  for (const type of ["accelerometer", "linear-acceleration", "gyroscope"]) {
-    await cdp.send("Emulation.setSensorOverrideEnabled", { enabled: true, type, metadata: { available: true } });
-  }
-  const read = (type, reading) => cdp.send("Emulation.setSensorOverrideReadings", { type, reading });
+  const { enable, read } = await motionSensors(context, page);
+  await enable();
   const BIAS = [0.02, -0.01, 0.005]; // rad/s, a still phone with a biased gyro
   await read("accelerometer", xyz([0, 1, 0], G));
   await read("linear-acceleration", xyz([0, 0, 0]));
@@ -180,20 +162,9 @@ test("live sensors: calibration, recenter, gyro off, and the recorder's log", { 
 });
 
 test("live sensors: events stopping shows a note, and the view follows again when they resume", { skip: skip ?? false, timeout: 120_000 }, async (t) => {
-  buildOnce();
-  const server = await serve();
-  const context = await launch();
-  t.after(async () => {
-    await context.close();
-    await server.close();
-  });
+  const { server, context } = await openApp(t);
   const page = await context.newPage();
-  const cdp = await context.newCDPSession(page);
-  const TYPES = ["accelerometer", "linear-acceleration", "gyroscope"];
-  const sensors = async (enabled) => {
-    for (const type of TYPES) await cdp.send("Emulation.setSensorOverrideEnabled", { enabled, type, ...(enabled ? { metadata: { available: true } } : {}) });
-  };
-  const read = (type, reading) => cdp.send("Emulation.setSensorOverrideReadings", { type, reading });
+  const { enable: sensors, read } = await motionSensors(context, page);
   const still = async () => {
     await read("accelerometer", xyz([0, 1, 0], G));
     await read("linear-acceleration", xyz([0, 0, 0]));

@@ -5,29 +5,19 @@ import test from "node:test";
 import assert from "node:assert/strict";
 import { readFile } from "node:fs/promises";
 import { LogReader } from "../../web/src/log.js";
-import { buildOnce, launch, serve, skipReason, waitState } from "./harness.js";
+import { motionSensors, openApp, skipReason, waitState } from "./harness.js";
 
 const skip = skipReason();
 const xyz = ([x, y, z]) => ({ xyz: { x, y, z } });
 
 test("record, reload without stopping, recover, download: the same log", { skip: skip ?? false, timeout: 120_000 }, async (t) => {
-  buildOnce();
-  const server = await serve();
-  const context = await launch({ acceptDownloads: true });
-  t.after(async () => {
-    await context.close();
-    await server.close();
-  });
+  const { server, context } = await openApp(t, { launchOptions: { acceptDownloads: true } });
   const page = await context.newPage();
-  const cdp = await context.newCDPSession(page);
-  const TYPES = ["accelerometer", "linear-acceleration", "gyroscope"];
-  const sensors = async (enabled) => {
-    for (const type of TYPES) await cdp.send("Emulation.setSensorOverrideEnabled", { enabled, type, ...(enabled ? { metadata: { available: true } } : {}) });
-  };
+  const { enable: sensors, read } = await motionSensors(context, page);
   await sensors(true);
-  await cdp.send("Emulation.setSensorOverrideReadings", { type: "accelerometer", reading: xyz([0, 9.8, 0]) });
-  await cdp.send("Emulation.setSensorOverrideReadings", { type: "linear-acceleration", reading: xyz([0, 0, 0]) });
-  await cdp.send("Emulation.setSensorOverrideReadings", { type: "gyroscope", reading: xyz([0.1, 0, 0]) });
+  await read("accelerometer", xyz([0, 9.8, 0]));
+  await read("linear-acceleration", xyz([0, 0, 0]));
+  await read("gyroscope", xyz([0.1, 0, 0]));
   await page.goto(`${server.url}/`);
   await waitState(page, (s) => s.ready, null, 60_000);
   await page.click("#start-button");

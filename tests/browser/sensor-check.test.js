@@ -7,21 +7,15 @@ import { spawnSync } from "node:child_process";
 import { mkdtempSync, readFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
-import { buildOnce, launch, ROOT, serve, skipReason, waitState } from "./harness.js";
+import { openApp, ROOT, skipReason, waitState } from "./harness.js";
 
 const skip = skipReason() ?? false;
 
 test("sensor check on a replayed still phone", { skip, timeout: 180_000 }, async (t) => {
-  buildOnce();
   const out = join(mkdtempSync(join(tmpdir(), "panowalk-still-")), "still.jsonl");
   const r = spawnSync(process.execPath, [join(ROOT, "tools/panowalk.js"), "simulate", "still", "--minutes", "2", "--out", out], { encoding: "utf8" });
   assert.equal(r.status, 0, r.stderr);
-  const server = await serve({ files: { "/logs/still.jsonl": readFileSync(out) } });
-  const context = await launch();
-  t.after(async () => {
-    await context.close();
-    await server.close();
-  });
+  const { server, context } = await openApp(t, { serveOptions: { files: { "/logs/still.jsonl": readFileSync(out) } } });
   const page = await context.newPage();
   await page.goto(`${server.url}/?replay=/logs/still.jsonl&speed=8`);
   await waitState(page, (s) => s.ready && s.source === "replay" && s.samples > 60, null, 60_000);
