@@ -214,12 +214,6 @@ impl FusedFilter {
         self.accel_trusted
     }
 
-    /// Standard deviations of the error state: attitude (rad) and bias (rad/s).
-    pub fn sigma(&self) -> (Vector3<f64>, Vector3<f64>) {
-        let d = self.p.diagonal().map(|v| v.max(0.0).sqrt());
-        (d.fixed_rows::<3>(0).into(), d.fixed_rows::<3>(3).into())
-    }
-
     /// Covariance propagation after an RK4 step of `h` s ending at `q`, at rate magnitude `rate`.
     /// F = I except F_θb = −R·h and F_ee = φ·I; written out by blocks (8×8 products cost 4× more).
     pub fn predict(&mut self, q: &UnitQuaternion<f64>, h: f64, rate: f64) {
