@@ -452,12 +452,14 @@ impl FusedFilter {
         gate: f64,
         mask: [bool; N],
     ) -> bool {
-        let s = hm * self.p * hm.transpose() + rm;
+        let c = self.p * hm.transpose(); // P Hᵀ
+        let s = hm * c + rm;
         let Some(s_inv) = s.try_inverse() else { return false };
         if !((r.transpose() * s_inv * r)[0] <= gate) {
             return false;
         }
-        let mut k = self.p * hm.transpose() * s_inv;
+        let k_opt = c * s_inv;
+        let mut k = k_opt;
         for (i, keep) in mask.iter().enumerate() {
             if !keep {
                 k.row_mut(i).fill(0.0);
@@ -481,12 +483,19 @@ impl FusedFilter {
         let max = self.params.bias_max;
         self.bias = if b.norm() > max { b * (max / b.norm()) } else { b };
         self.tilt_error += Vector2::from(dx.fixed_rows::<2>(6));
-        // P' = (I − KH) P (I − KH)ᵀ + K R Kᵀ, valid for any (also masked) K, expanded to avoid
-        // 8×8×8 products: P − K(HP) − (HP)ᵀKᵀ + K S Kᵀ.
-        let hp = hm * self.p;
-        let khp = k * hp;
-        let p = self.p - khp - khp.transpose() + k * s * k.transpose();
-        let p = (p + p.transpose()) * 0.5;
+        // Joseph form P' = (I − KH) P (I − KH)ᵀ + K R Kᵀ, valid for any (also masked) K. With
+        // K = M·K_opt (M zeroes the masked rows) and G = K_opt·(PHᵀ)ᵀ it is P − MG − GM + MGM:
+        // G is subtracted wherever row or column is kept. One symmetric N×N×D product.
+        let mut p = self.p;
+        for i in 0..N {
+            for j in i..N {
+                if mask[i] || mask[j] {
+                    let g = k_opt.row(i).dot(&c.row(j));
+                    p[(i, j)] -= g;
+                }
+                p[(j, i)] = p[(i, j)];
+            }
+        }
         if p.iter().all(|v| v.is_finite()) && (0..N).all(|i| p[(i, i)] > 0.0) {
             self.p = p;
         } else {
