@@ -313,10 +313,10 @@ impl MotionCore {
 
     fn clip_rate(&mut self, g: Vector3<f64>) -> Vector3<f64> {
         let max = self.params.max_rate_rad_s;
-        let n = g.norm();
-        if n > max {
+        let n2 = g.norm_squared();
+        if n2 > max * max {
             self.counters.clipped += 1;
-            g * (max / n)
+            g * (max / n2.sqrt())
         } else {
             g
         }
@@ -324,7 +324,7 @@ impl MotionCore {
 
     /// Applies the sign (decided from the data) and drops implausible readings.
     fn accept_accel(&mut self, a: Vector3<f64>, dt: f64) -> Option<Vector3<f64>> {
-        if a.norm() > self.params.max_accel_m_s2 {
+        if !(a.norm_squared() <= self.params.max_accel_m_s2.powi(2)) {
             self.counters.clipped += 1;
             return None;
         }
@@ -382,11 +382,11 @@ impl MotionCore {
             // The attitude moves every RK4 step; the filter runs every `filter_interval_s` on the
             // steps since (the cost of an 8-state update, not of accuracy, set the interval).
             self.filter_h += adv.h;
-            self.filter_rate = self.filter_rate.max((g - bias).norm());
+            self.filter_rate = self.filter_rate.max((g - bias).norm_squared());
             if self.filter_h < self.params.filter_interval_s && !adv.gap {
                 return;
             }
-            let (h, rate) = (self.filter_h, self.filter_rate);
+            let (h, rate) = (self.filter_h, self.filter_rate.sqrt());
             self.filter_h = 0.0;
             self.filter_rate = 0.0;
             f.predict(&self.q, h, rate);
@@ -430,8 +430,10 @@ impl MotionCore {
             Estimator::Fused(f) => (f.accel_trusted(), f.large_bias()),
             _ => (false, false),
         };
+        // Unit to well within 1e-9 already, except after a cheap provisional turn (see `turned`).
+        let q = if (q.norm_squared() - 1.0).abs() > 1e-12 { UnitQuaternion::new_normalize(q.into_inner()) } else { q };
         self.latest = Estimate {
-            q: UnitQuaternion::new_normalize(q.into_inner()),
+            q,
             bias: if bias.iter().all(|b| b.is_finite()) { *bias } else { Vector3::zeros() },
             rest,
             accel_trusted,

@@ -26,7 +26,7 @@ pub fn rk4_step(
     let q1 = q0 + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
     let n = q1.norm();
     if n.is_finite() && n > 1e-6 {
-        UnitQuaternion::new_unchecked(q1 / n)
+        UnitQuaternion::new_unchecked(q1 * (1.0 / n))
     } else {
         *q
     }
@@ -114,12 +114,27 @@ impl Rk4Stepper {
     }
 
     /// `q` advanced through a held (not yet committed) interval: what to show now, without lag.
+    /// Shown only, never integrated further, so the interval's mean rate is enough: one
+    /// quaternion product instead of an RK4 step (it differs from RK4 by O(h³), ~1e-7 rad).
     pub fn provisional(&self, q: &UnitQuaternion<f64>, bias: &Vector3<f64>) -> UnitQuaternion<f64> {
         match (self.start, self.mid) {
-            (Some(start), Some(mid)) => single_interval(q, &start, &mid, bias),
+            (Some(start), Some(mid)) => turned(q, &((start.w + mid.w) * 0.5 - bias), mid.t - start.t),
             _ => *q,
         }
     }
+}
+
+/// q ⊗ Exp(w·h/2): `q` turned at the constant body rate `w` for `h` s. A series for small
+/// angles (its norm error, < 1e-12 there, is normalised away by the caller), else sin/cos.
+fn turned(q: &UnitQuaternion<f64>, w: &Vector3<f64>, h: f64) -> UnitQuaternion<f64> {
+    let v = w * (0.5 * h);
+    let a2 = v.norm_squared();
+    if !(a2 < 1e-3) {
+        return q * UnitQuaternion::from_scaled_axis(w * h);
+    }
+    let c = 1.0 - a2 * (0.5 - a2 * (1.0 / 24.0));
+    let s = 1.0 - a2 * (1.0 / 6.0 - a2 * (1.0 / 120.0));
+    UnitQuaternion::new_unchecked(q.into_inner() * Quaternion::from_parts(c, v * s))
 }
 
 /// RK4 over one interval with the rate linearly interpolated at its middle.

@@ -59,11 +59,11 @@ impl RestDetector {
         let mut still = true;
         if let Some(g) = gyro {
             let lp = low_pass(&mut self.gyro_lp, g, dt, &mut self.decay);
-            still &= (g - lp).norm() < p.gyro_dev_rad_s && g.norm() < p.gyro_max_rad_s;
+            still &= (g - lp).norm_squared() < p.gyro_dev_rad_s.powi(2) && g.norm_squared() < p.gyro_max_rad_s.powi(2);
         }
         if let Some(a) = accel {
             let lp = low_pass(&mut self.accel_lp, a, dt, &mut self.decay);
-            still &= (a - lp).norm() < p.accel_dev_m_s2;
+            still &= (a - lp).norm_squared() < p.accel_dev_m_s2.powi(2);
         }
         self.still_now = still;
         self.still_for_s = if still { self.still_for_s + dt.clamp(0.0, 1.0) } else { 0.0 };
