@@ -261,7 +261,7 @@ impl MotionCore {
         let mut shown = self.stepper.provisional(&self.q, &bias);
         if let (Some(a), true) = (accel, self.initialized) {
             match &mut self.estimator {
-                Estimator::Fused(f) => f.feed_accel(&shown, &a, dt),
+                Estimator::Fused(f) => f.feed_accel(&shown, &a, dt, rest),
                 _ if t <= self.init_until => self.init_sum += shown * a,
                 _ => {}
             }

@@ -45,10 +45,12 @@ pub struct FusedParams {
     /// White tilt measurement noise in motion and at rest, rad.
     pub tilt_noise: f64,
     pub tilt_noise_rest: f64,
-    /// Extra white tilt noise per unit of disturbance (| |a| − g | / g), rad.
+    /// Extra white tilt noise per unit of disturbance (| |a| − g₀ | / g, g₀ = |a| as this
+    /// accelerometer reads it at rest), rad.
     pub tilt_disturbance_gain: f64,
-    /// Time constant of the disturbance low-pass, s.
+    /// Time constant of the disturbance low-pass, s, and of g₀'s (at rest), s.
     pub disturbance_tau_s: f64,
+    pub gravity_tau_s: f64,
     /// Slow tilt measurement error: standard deviation, rad, and correlation time, s.
     pub tilt_error_sigma: f64,
     pub tilt_error_tau_s: f64,
@@ -100,6 +102,7 @@ impl Default for FusedParams {
             tilt_noise_rest: 0.02,
             tilt_disturbance_gain: 3.0,
             disturbance_tau_s: 0.5,
+            gravity_tau_s: 2.0,
             tilt_error_sigma: 0.015,
             tilt_error_tau_s: 20.0,
             tilt_gate: 16.0,
@@ -132,8 +135,11 @@ pub struct FusedFilter {
     tilt_error: Vector2<f64>,
     accel_world_lp: Option<Vector3<f64>>,
     accel_trusted: bool,
-    /// Low-passed | |a| − g |, m/s²: how much the accelerometer is disturbed by motion.
+    /// Low-passed | |a| − g₀ |, m/s²: how much the accelerometer is disturbed by motion.
     disturbance: f64,
+    /// g₀: |a| at rest, m/s². Accelerometer bias and scale make it differ from 9.81 by up to
+    /// ~0.2 m/s²; against 9.81 that offset would count as disturbance for good.
+    gravity: f64,
     tilt_rejected_s: f64,
     heading_offset: Option<f64>,
     heading_rejected_s: f64,
@@ -152,6 +158,7 @@ pub struct FusedFilter {
 struct Decays {
     tilt_error: Decay,
     disturbance: Decay,
+    gravity: Decay,
     accel: Decay,
     correction: Decay,
 }
@@ -166,6 +173,7 @@ impl FusedFilter {
             accel_world_lp: None,
             accel_trusted: false,
             disturbance: 0.0,
+            gravity: G,
             tilt_rejected_s: 0.0,
             heading_offset: None,
             heading_rejected_s: 0.0,
@@ -179,6 +187,7 @@ impl FusedFilter {
             decays: Decays {
                 tilt_error: Decay::new(params.tilt_error_tau_s),
                 disturbance: Decay::new(params.disturbance_tau_s),
+                gravity: Decay::new(params.gravity_tau_s),
                 accel: Decay::new(params.accel_tau_s),
                 correction: Decay::new(params.correction_tau_s),
             },
@@ -250,10 +259,15 @@ impl FusedFilter {
     }
 
     /// Feeds one accelerometer reading (device frame) seen at attitude `q`, `dt` s after the last.
-    pub fn feed_accel(&mut self, q: &UnitQuaternion<f64>, accel: &Vector3<f64>, dt: f64) {
+    pub fn feed_accel(&mut self, q: &UnitQuaternion<f64>, accel: &Vector3<f64>, dt: f64, rest: bool) {
         let world = q * accel;
-        let k = self.decays.disturbance.gain(dt.clamp(0.0, 1.0));
-        self.disturbance += ((accel.norm() - G).abs() - self.disturbance) * k;
+        let dt = dt.clamp(0.0, 1.0);
+        let n = accel.norm();
+        if rest && (0.9 * G..=1.1 * G).contains(&n) {
+            self.gravity += (n - self.gravity) * self.decays.gravity.gain(dt);
+        }
+        let k = self.decays.disturbance.gain(dt);
+        self.disturbance += ((n - self.gravity).abs() - self.disturbance) * k;
         low_pass(&mut self.accel_world_lp, &world, dt, &mut self.decays.accel);
     }
 
