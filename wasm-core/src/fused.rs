@@ -25,6 +25,7 @@ type Vn = SVector<f64, N>;
 
 const G: f64 = 9.81;
 
+
 /// Tuning of [`FusedFilter`]; angles in rad, rates in rad/s.
 #[derive(Clone, Copy, Debug)]
 pub struct FusedParams {
@@ -54,6 +55,11 @@ pub struct FusedParams {
     /// Slow tilt measurement error: standard deviation, rad, and correlation time, s.
     pub tilt_error_sigma: f64,
     pub tilt_error_tau_s: f64,
+    /// For `turn_hold_s` after the rate exceeded `turn_rate` (rad/s), tilt residuals correct the
+    /// attitude only, not the tilt-error state: a fresh residual then is mostly integration error
+    /// (scale factor, bias), and the error state would hold it back for `tilt_error_tau_s`.
+    pub turn_rate: f64,
+    pub turn_hold_s: f64,
     /// Tilt updates are rejected beyond this Mahalanobis distance² (χ², 2 dof).
     pub tilt_gate: f64,
     /// After this long without an accepted tilt update, the tilt uncertainty is inflated, s.
@@ -97,14 +103,16 @@ impl Default for FusedParams {
             bias_init: 0.15f64.to_radians(),
             large_bias_init: 2f64.to_radians(),
             bias_max: 0.6,
-            accel_tau_s: 0.5,
-            tilt_noise: 0.05,
+            accel_tau_s: 0.15,
+            tilt_noise: 0.01,
             tilt_noise_rest: 0.02,
             tilt_disturbance_gain: 3.0,
             disturbance_tau_s: 0.5,
             gravity_tau_s: 2.0,
             tilt_error_sigma: 0.015,
             tilt_error_tau_s: 20.0,
+            turn_rate: 0.5,
+            turn_hold_s: 2.0,
             tilt_gate: 16.0,
             tilt_recover_s: 5.0,
             rest_bias_noise: 0.002,
@@ -145,6 +153,8 @@ pub struct FusedFilter {
     heading_rejected_s: f64,
     since_heading_s: f64,
     since_init_s: f64,
+    /// Seconds since the rate last exceeded `turn_rate`.
+    since_turn_s: f64,
     correction_rate: Vector2<f64>,
     last_heading_innovation: Option<f64>,
     heading_rate: f64,
@@ -179,6 +189,7 @@ impl FusedFilter {
             heading_rejected_s: 0.0,
             since_heading_s: f64::INFINITY,
             since_init_s: 0.0,
+            since_turn_s: f64::INFINITY,
             correction_rate: Vector2::zeros(),
             last_heading_innovation: None,
             heading_rate: 0.0,
@@ -256,6 +267,7 @@ impl FusedFilter {
         }
         self.tilt_error *= phi;
         self.since_heading_s += h;
+        self.since_turn_s = if rate > self.params.turn_rate { 0.0 } else { self.since_turn_s + h };
     }
 
     /// Feeds one accelerometer reading (device frame) seen at attitude `q`, `dt` s after the last.
@@ -301,7 +313,8 @@ impl FusedFilter {
         // bias is known to be large (see `watch_corrections`): measured on real phones, either one
         // otherwise turns the accelerometer's slow errors into heading drift.
         let learn = self.large_bias || rest;
-        let mask = [true, true, false, learn, learn, learn, true, true];
+        let e_learn = self.since_turn_s > p.turn_hold_s && self.since_init_s > p.settle_s;
+        let mask = [true, true, false, learn, learn, learn, e_learn, e_learn];
         let before = *q;
         if self.update(q, r, hm, rm, p.tilt_gate, mask) {
             self.watch_corrections(&before, q, h);
