@@ -11,6 +11,8 @@ pub struct Decay {
 impl Decay {
     /// Intervals closer than this to the cached one reuse it, s (error < 1e-4/τ).
     const TOLERANCE_S: f64 = 1e-4;
+    /// |dt − cached dt| / τ below this uses a 3rd-order series about the cached value (error < 1e-9).
+    const SERIES_X: f64 = 0.01;
 
     pub fn new(tau_s: f64) -> Self {
         Decay { tau: tau_s.max(1e-9), dt: 0.0, value: 1.0 }
@@ -19,10 +21,17 @@ impl Decay {
     /// exp(−dt/τ) for dt ≥ 0 (negative or non-finite dt count as 0).
     pub fn at(&mut self, dt: f64) -> f64 {
         let dt = if dt.is_finite() { dt.max(0.0) } else { 0.0 };
-        if (dt - self.dt).abs() > Self::TOLERANCE_S {
-            self.dt = dt;
-            self.value = (-dt / self.tau).exp();
+        let d = dt - self.dt;
+        if d.abs() <= Self::TOLERANCE_S {
+            return self.value;
         }
+        // Jittery intervals: exp(−dt/τ) = cached · exp(−d/τ), the second factor by its series.
+        let x = d / self.tau;
+        if x.abs() < Self::SERIES_X {
+            return self.value * (1.0 - x * (1.0 - x * (0.5 - x * (1.0 / 6.0))));
+        }
+        self.dt = dt;
+        self.value = (-dt / self.tau).exp();
         self.value
     }
 
@@ -39,7 +48,7 @@ mod tests {
     #[test]
     fn matches_exp_within_tolerance() {
         let mut d = Decay::new(0.5);
-        for dt in [0.0, 1.0 / 60.0, 0.01671, 0.1, 5.0, -1.0, f64::NAN] {
+        for dt in [0.0, 1.0 / 60.0, 0.01671, 0.0175, 0.0155, 0.1, 5.0, -1.0, f64::NAN] {
             let want = (-(if dt.is_finite() { dt.max(0.0) } else { 0.0 }) / 0.5).exp();
             assert!((d.at(dt) - want).abs() < 3e-4, "{dt}");
         }

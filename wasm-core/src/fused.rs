@@ -479,7 +479,16 @@ impl FusedFilter {
         gate: f64,
         mask: [bool; N],
     ) -> bool {
-        let c = self.p * hm.transpose(); // P Hᵀ
+        // P Hᵀ from H's few non-zero entries (each row picks one or two states).
+        let mut c = SMatrix::<f64, N, D>::zeros();
+        for d in 0..D {
+            for k in 0..N {
+                let h = hm[(d, k)];
+                if h != 0.0 {
+                    c.column_mut(d).axpy(h, &self.p.column(k), 1.0);
+                }
+            }
+        }
         let s = hm * c + rm;
         let Some(s_inv) = s.try_inverse() else { return false };
         if !((r.transpose() * s_inv * r)[0] <= gate) {

@@ -4,9 +4,12 @@
 
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
-/// q̇ = ½ q ⊗ (0, ω), ω in the device (body) frame.
-fn q_dot(q: &Quaternion<f64>, w: &Vector3<f64>) -> Quaternion<f64> {
-    q * Quaternion::from_imag(*w) * 0.5
+/// q̇ = q ⊗ (0, u) with u = ω/2, ω in the device (body) frame; written out (12 products).
+fn q_dot(q: &Quaternion<f64>, u: &Vector3<f64>) -> Quaternion<f64> {
+    let v = q.imag();
+    let s = -v.dot(u);
+    let r = u * q.w + v.cross(u);
+    Quaternion::new(s, r.x, r.y, r.z)
 }
 
 /// One classic RK4 step of length `h` from `q` with the rates at the start, middle and end.
@@ -19,14 +22,19 @@ pub fn rk4_step(
     h: f64,
 ) -> UnitQuaternion<f64> {
     let q0 = q.into_inner();
-    let k1 = q_dot(&q0, w_start);
-    let k2 = q_dot(&(q0 + k1 * (h / 2.0)), w_mid);
-    let k3 = q_dot(&(q0 + k2 * (h / 2.0)), w_mid);
-    let k4 = q_dot(&(q0 + k3 * h), w_end);
-    let q1 = q0 + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
-    let n = q1.norm();
-    if n.is_finite() && n > 1e-6 {
-        UnitQuaternion::new_unchecked(q1 * (1.0 / n))
+    let (u1, um, u4) = (w_start * 0.5, w_mid * 0.5, w_end * 0.5);
+    let k1 = q_dot(&q0, &u1);
+    let k2 = q_dot(&(q0 + k1 * (h / 2.0)), &um);
+    let k3 = q_dot(&(q0 + k2 * (h / 2.0)), &um);
+    let k4 = q_dot(&(q0 + k3 * h), &u4);
+    let q1 = q0 + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0);
+    let n2 = q1.norm_squared();
+    let e = n2 - 1.0;
+    if e.abs() < 1e-6 {
+        // 1/√n² by one Newton step from 1: error ⅜e² < 4e-13.
+        UnitQuaternion::new_unchecked(q1 * (1.0 - 0.5 * e))
+    } else if n2.is_finite() && n2 > 1e-12 {
+        UnitQuaternion::new_unchecked(q1 * (1.0 / n2.sqrt()))
     } else {
         *q
     }
