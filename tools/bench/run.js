@@ -62,6 +62,19 @@ function wasmBatch(method) {
   };
 }
 
+/** The same batches as the app's frame loop feeds them: only the newest estimate comes back. */
+function wasmBatchLatest(method) {
+  return () => {
+    const core = new MotionCore(method, true, 0);
+    const out = new Float64Array(MotionCore.outputStride());
+    for (let o = 0; o < rows.length; o += BATCH * ROW) {
+      core.pushBatchLatest(rows.subarray(o, Math.min(rows.length, o + BATCH * ROW)), out);
+      sink += out[0] + core.takeSteps().length;
+    }
+    core.free();
+  };
+}
+
 function wasmSingle(method) {
   return () => {
     const core = new MotionCore(method, true, 0);
@@ -94,6 +107,7 @@ const js = {
   wasm_full_batch_ns: wasmBatch("fused"),
   wasm_gyro_batch_ns: wasmBatch("gyro"),
   wasm_full_single_ns: wasmSingle("fused"),
+  wasm_full_batch_latest_ns: wasmBatchLatest("fused"),
   js_madgwick_ahrs_ns: madgwick,
   js_rk4_ns: () => (sink += rk4Integrate(rows, ROW)[0]),
 };
@@ -145,6 +159,7 @@ const ns = (x) => (Number.isFinite(x) ? `${x.toFixed(0).padStart(6)} ns/sample` 
 const x = (v) => (Number.isFinite(v) ? `${v.toFixed(2)}×` : "-");
 console.log(`core, WASM in Node, batch (fused + steps)  ${ns(r.wasm_full_batch_ns)}   (target ≤ 300)`);
 console.log(`core, WASM in Node, batch (gyro + steps)   ${ns(r.wasm_gyro_batch_ns)}`);
+console.log(`core, WASM in Node, batch, newest only    ${ns(r.wasm_full_batch_latest_ns)}   (fused, the app's pushBatchLatest)`);
 console.log(`core, WASM in Node, single push (fused)    ${ns(r.wasm_full_single_ns)}`);
 console.log(`core, native (fused + steps)               ${ns(r.native_full_ns)}`);
 console.log(`core, native (gyro + steps)                ${ns(r.native_gyro_ns)}`);
