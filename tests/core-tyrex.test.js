@@ -12,7 +12,7 @@ const DIR = new URL("../../shared/datasets/tyrex/", import.meta.url).pathname;
 
 // file: [drift RMSE bound, inclination RMSE bound] in degrees, about 1.2× the measured values.
 const BOUNDS = {
-  Guillaume_iPhone5_NoDist_Swinging: [23, 4.5],
+  Guillaume_iPhone5_NoDist_Swinging: [20, 4.5],
   "Thibaud_Nexus5_Dist_Texting-uncal": [40, 1.9],
   Thibaud_Nexus5_Dist_Texting: [4.5, 1.3],
   "Thibaud_Nexus5_NoDist_AR-uncal": [10.5, 1.9],
