@@ -3,7 +3,8 @@
 
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { MotionCore, METHODS } from "../tools/core.js";
+import { MotionCore, METHODS, wasmMemory } from "../tools/core.js";
+import { pushRows } from "../web/src/core-io.js";
 import { replayLog } from "../tools/replay.js";
 import { evaluate } from "../tools/eval.js";
 
@@ -14,6 +15,19 @@ function rows(n, f) {
   for (let i = 0; i < n; i++) out.set(f(i), i * 7);
   return out;
 }
+
+test("pushRows (rows in place in the module's memory) gives pushBatch's estimates; too many rows are refused", () => {
+  const data = rows(3000, (i) => [i / 60, 0.3 * Math.sin(i / 20), 0.1, -0.2 * Math.cos(i / 30), 0.5, 9.7, 1.1]);
+  const a = new MotionCore("fused");
+  const b = new MotionCore("fused");
+  for (let o = 0; o < 3000; o += 700) {
+    const part = data.subarray(o * 7, Math.min(3000, o + 700) * 7);
+    assert.deepEqual(Array.from(pushRows(b, wasmMemory, part)), Array.from(a.pushBatch(part)), `rows from ${o}`);
+  }
+  assert.equal(pushRows(b, wasmMemory, new Float64Array(0)).length, 0);
+  assert.throws(() => pushRows(b, wasmMemory, new Float64Array(7 * 65537)), /at most 65536/);
+  assert.equal(b.inputBuffer(1e9), 0, "no room for a billion rows, and no abort");
+});
 
 test("batch and single-sample calls agree exactly", () => {
   const data = rows(500, (i) => [i / 60, 0.3 * Math.sin(i / 20), 0.1, -0.2 * Math.cos(i / 30), 0.5, 9.7, 1.1]);

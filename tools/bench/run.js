@@ -9,7 +9,8 @@ import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { parseArgs } from "node:util";
 import AHRS from "ahrs";
-import { MotionCore } from "../core.js";
+import { MotionCore, wasmMemory } from "../core.js";
+import { pushRows } from "../../web/src/core-io.js";
 import { ROW } from "../../web/src/frames.js";
 import { appJsSize, wasmSize } from "../check-size.js";
 import { benchRows, DEFAULT_LOG, ROOT, writeRowsFile } from "./data.js";
@@ -50,8 +51,21 @@ function once(fn) {
 // Keeps results alive so that no engine can drop the work.
 let sink = 0;
 
-/** The core as the app runs it: batches, then the steps they produced (the detector is inside). */
+/** Batches in place (web/src/core-io.js: rows into the module's memory, estimates read where
+ * the core wrote them), then the steps they produced (the detector is inside). */
 function wasmBatch(method) {
+  return () => {
+    const core = new MotionCore(method, true, 0);
+    for (let o = 0; o < rows.length; o += BATCH * ROW) {
+      const est = pushRows(core, wasmMemory, rows.subarray(o, Math.min(rows.length, o + BATCH * ROW)));
+      sink += est[est.length - 1] + core.takeSteps().length;
+    }
+    core.free();
+  };
+}
+
+/** The same through pushBatch, which copies the rows in and every estimate out. */
+function wasmBatchCopy(method) {
   return () => {
     const core = new MotionCore(method, true, 0);
     for (let o = 0; o < rows.length; o += BATCH * ROW) {
@@ -108,6 +122,7 @@ const js = {
   wasm_gyro_batch_ns: wasmBatch("gyro"),
   wasm_full_single_ns: wasmSingle("fused"),
   wasm_full_batch_latest_ns: wasmBatchLatest("fused"),
+  wasm_full_batch_copy_ns: wasmBatchCopy("fused"),
   js_madgwick_ahrs_ns: madgwick,
   js_rk4_ns: () => (sink += rk4Integrate(rows, ROW)[0]),
 };
@@ -157,8 +172,9 @@ if (!values["no-browser"]) {
 
 const ns = (x) => (Number.isFinite(x) ? `${x.toFixed(0).padStart(6)} ns/sample` : "          -");
 const x = (v) => (Number.isFinite(v) ? `${v.toFixed(2)}×` : "-");
-console.log(`core, WASM in Node, batch (fused + steps)  ${ns(r.wasm_full_batch_ns)}   (target ≤ 300)`);
+console.log(`core, WASM in Node, batch (fused + steps)  ${ns(r.wasm_full_batch_ns)}   (target ≤ 300; pushRows, in place)`);
 console.log(`core, WASM in Node, batch (gyro + steps)   ${ns(r.wasm_gyro_batch_ns)}`);
+console.log(`core, WASM in Node, pushBatch (copies)     ${ns(r.wasm_full_batch_copy_ns)}   (fused; rows in, every estimate out)`);
 console.log(`core, WASM in Node, batch, newest only    ${ns(r.wasm_full_batch_latest_ns)}   (fused, the app's pushBatchLatest)`);
 console.log(`core, WASM in Node, single push (fused)    ${ns(r.wasm_full_single_ns)}`);
 console.log(`core, native (fused + steps)               ${ns(r.native_full_ns)}`);

@@ -6,9 +6,13 @@ use crate::params::{Method, Params};
 use crate::sample::MotionSample;
 use wasm_bindgen::prelude::*;
 
+/// Most rows `inputBuffer` makes room for (4 MB of rows, 5 MB of estimates).
+pub const MAX_INPUT_ROWS: usize = 1 << 16;
+
 #[wasm_bindgen]
 pub struct MotionCore {
     inner: core::MotionCore,
+    input: Vec<f64>,
     out: Vec<f64>,
 }
 
@@ -27,7 +31,7 @@ impl MotionCore {
     #[wasm_bindgen(constructor)]
     pub fn new(method: &str, heading_aid: Option<bool>, accel_sign: Option<f64>) -> Result<MotionCore, JsError> {
         let p = params(method, heading_aid.unwrap_or(true), accel_sign.unwrap_or(0.0)).map_err(|e| JsError::new(&e))?;
-        Ok(MotionCore { inner: core::MotionCore::new(p), out: Vec::new() })
+        Ok(MotionCore { inner: core::MotionCore::new(p), input: Vec::new(), out: Vec::new() })
     }
 
     /// Numbers per input row: `[t, gx, gy, gz, ax, ay, az]` (s, rad/s, m/s²; NaN = missing).
@@ -47,6 +51,28 @@ impl MotionCore {
     pub fn push_batch(&mut self, rows: &[f64]) -> Vec<f64> {
         self.inner.push_batch(rows, &mut self.out);
         std::mem::take(&mut self.out)
+    }
+
+    /// Room for `rows` input rows in the module's memory; returns its address. Fill
+    /// `new Float64Array(memory.buffer, address, rows * inputStride)` and call `pushInput`: the
+    /// batch path without copies across the boundary (`web/src/core-io.js` wraps it).
+    /// More than `MAX_INPUT_ROWS` rows get no room: the address is 0.
+    #[wasm_bindgen(js_name = inputBuffer)]
+    pub fn input_buffer(&mut self, rows: usize) -> *mut f64 {
+        self.input.clear();
+        if rows > MAX_INPUT_ROWS {
+            return std::ptr::null_mut();
+        }
+        self.input.resize(rows * crate::sample::INPUT_STRIDE, f64::NAN);
+        self.input.as_mut_ptr()
+    }
+
+    /// Runs the rows in `inputBuffer`; returns the address of their estimates (`outputStride`
+    /// numbers per row) in the module's memory, valid until the next call on this core.
+    #[wasm_bindgen(js_name = pushInput)]
+    pub fn push_input(&mut self) -> *const f64 {
+        self.inner.push_batch(&self.input, &mut self.out);
+        self.out.as_ptr()
     }
 
     /// Runs a batch of rows and writes only the newest estimate into `out` (`outputStride`
