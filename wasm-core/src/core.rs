@@ -431,7 +431,7 @@ impl MotionCore {
             _ => (false, false),
         };
         // Unit to well within 1e-9 already, except after a cheap provisional turn (see `turned`).
-        let q = if (q.norm_squared() - 1.0).abs() > 1e-12 { UnitQuaternion::new_normalize(q.into_inner()) } else { q };
+        let q = if (q.norm_squared() - 1.0).abs() > 1e-12 { crate::integration::normalized(q.into_inner()) } else { q };
         self.latest = Estimate {
             q,
             bias: if bias.iter().all(|b| b.is_finite()) { *bias } else { Vector3::zeros() },

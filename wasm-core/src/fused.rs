@@ -15,6 +15,7 @@
 //!   heading about world z; its heading offset is anchored at the first reading.
 
 use crate::decay::Decay;
+use crate::integration::{normalized, rotation};
 use crate::rest::low_pass;
 use nalgebra::{SMatrix, SVector, UnitQuaternion, Vector2, Vector3};
 use std::f64::consts::PI;
@@ -506,18 +507,17 @@ impl FusedFilter {
             return false;
         }
         let dtheta: Vector3<f64> = dx.fixed_rows::<3>(0).into();
-        if dtheta.norm() > PI {
+        if dtheta.norm_squared() > PI * PI {
             return false;
         }
-        let rot = UnitQuaternion::from_scaled_axis(dtheta);
-        *q = rot * *q;
-        q.renormalize();
+        let rot = rotation(&dtheta);
+        *q = normalized(rot.into_inner() * q.into_inner());
         if let Some(a) = &mut self.accel_world_lp {
             *a = rot * *a;
         }
         let b = self.bias + Vector3::from(dx.fixed_rows::<3>(3));
         let max = self.params.bias_max;
-        self.bias = if b.norm() > max { b * (max / b.norm()) } else { b };
+        self.bias = if b.norm_squared() > max * max { b * (max / b.norm()) } else { b };
         self.tilt_error += Vector2::from(dx.fixed_rows::<2>(6));
         // Joseph form P' = (I − KH) P (I − KH)ᵀ + K R Kᵀ, valid for any (also masked) K. With
         // K = M·K_opt (M zeroes the masked rows) and G = K_opt·(PHᵀ)ᵀ it is P − MG − GM + MGM:
@@ -532,7 +532,8 @@ impl FusedFilter {
                 p[(j, i)] = p[(i, j)];
             }
         }
-        if p.iter().all(|v| v.is_finite()) && (0..N).all(|i| p[(i, i)] > 0.0) {
+        // A NaN or infinity anywhere makes the sum non-finite.
+        if p.sum().is_finite() && (0..N).all(|i| p[(i, i)] > 0.0) {
             self.p = p;
         } else {
             self.reset_covariance();

@@ -28,16 +28,36 @@ pub fn rk4_step(
     let k3 = q_dot(&(q0 + k2 * (h / 2.0)), &um);
     let k4 = q_dot(&(q0 + k3 * h), &u4);
     let q1 = q0 + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0);
-    let n2 = q1.norm_squared();
-    let e = n2 - 1.0;
-    if e.abs() < 1e-6 {
-        // 1/√n² by one Newton step from 1: error ⅜e² < 4e-13.
-        UnitQuaternion::new_unchecked(q1 * (1.0 - 0.5 * e))
-    } else if n2.is_finite() && n2 > 1e-12 {
-        UnitQuaternion::new_unchecked(q1 * (1.0 / n2.sqrt()))
+    if q1.norm_squared().is_finite() && q1.norm_squared() > 1e-12 {
+        normalized(q1)
     } else {
         *q
     }
+}
+
+/// `q` (finite, not near zero) scaled to unit length; near unit, by one Newton step for 1/√‖q‖²
+/// from 1 (error ⅜e² < 4e-13 for e = ‖q‖² − 1 below 1e-6), which skips a square root and a division.
+pub fn normalized(q: Quaternion<f64>) -> UnitQuaternion<f64> {
+    let n2 = q.norm_squared();
+    let e = n2 - 1.0;
+    if e.abs() < 1e-6 {
+        UnitQuaternion::new_unchecked(q * (1.0 - 0.5 * e))
+    } else {
+        UnitQuaternion::new_unchecked(q * (1.0 / n2.sqrt()))
+    }
+}
+
+/// Exp of the rotation vector `rv` (rad): the unit quaternion turning by |rv| about rv. Below
+/// ~0.06 rad by a series (its norm is off by < 1e-12: callers normalise), else by sin/cos.
+pub fn rotation(rv: &Vector3<f64>) -> UnitQuaternion<f64> {
+    let v = rv * 0.5;
+    let a2 = v.norm_squared();
+    if !(a2 < 1e-3) {
+        return UnitQuaternion::from_scaled_axis(*rv);
+    }
+    let c = 1.0 - a2 * (0.5 - a2 * (1.0 / 24.0));
+    let s = 1.0 - a2 * (1.0 / 6.0 - a2 * (1.0 / 120.0));
+    UnitQuaternion::new_unchecked(Quaternion::from_parts(c, v * s))
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -132,17 +152,9 @@ impl Rk4Stepper {
     }
 }
 
-/// q ⊗ Exp(w·h/2): `q` turned at the constant body rate `w` for `h` s. A series for small
-/// angles (its norm error, < 1e-12 there, is normalised away by the caller), else sin/cos.
+/// `q` turned at the constant body rate `w` for `h` s (the caller normalises).
 fn turned(q: &UnitQuaternion<f64>, w: &Vector3<f64>, h: f64) -> UnitQuaternion<f64> {
-    let v = w * (0.5 * h);
-    let a2 = v.norm_squared();
-    if !(a2 < 1e-3) {
-        return q * UnitQuaternion::from_scaled_axis(w * h);
-    }
-    let c = 1.0 - a2 * (0.5 - a2 * (1.0 / 24.0));
-    let s = 1.0 - a2 * (1.0 / 6.0 - a2 * (1.0 / 120.0));
-    UnitQuaternion::new_unchecked(q.into_inner() * Quaternion::from_parts(c, v * s))
+    UnitQuaternion::new_unchecked(q.into_inner() * rotation(&(w * h)).into_inner())
 }
 
 /// RK4 over one interval with the rate linearly interpolated at its middle.
