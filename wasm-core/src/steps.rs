@@ -57,6 +57,11 @@ pub struct StepParams {
     /// confirming candidates) is handling the phone, not walking (putting it into a bag, taking it
     /// out): it ends or blocks a bout, degrees. 0 = off. Default 45.
     pub handling_deg: f64,
+    /// Inside a bout, when no step comes within 1.8 periods, the largest weaker peak 0.6-1.4
+    /// periods after the last step is the step if it reaches this fraction of the median recent
+    /// peak (and half `min_peak_m_s2`): a soft step, or the closing step that ends a walk (the
+    /// trailing foot set down), which a fill cannot find. Not twice in a row. 0 = off. Default 0.12.
+    pub weak_rel: f64,
     /// A gap in the input longer than this restarts the detector, s. Default 0.5.
     pub max_gap_s: f64,
 }
@@ -85,6 +90,7 @@ impl StepParams {
             "fill_ratio" => p.fill_ratio = value,
             "end_ratio" => p.end_ratio = value,
             "handling_deg" => p.handling_deg = value,
+            "weak_rel" => p.weak_rel = value,
             "max_gap_s" => p.max_gap_s = value,
             _ => return Err("unknown step parameter"),
         }
@@ -110,6 +116,7 @@ impl Default for StepParams {
             fill_ratio: 1.8,
             end_ratio: 2.6,
             handling_deg: 45.0,
+            weak_rel: 0.12,
             max_gap_s: 0.5,
         }
     }
@@ -136,6 +143,8 @@ const PERIOD_HISTORY: usize = 4;
 /// Peak heights kept for the adaptive threshold, and for how long, s.
 const PEAK_HISTORY: usize = 6;
 const PEAK_MEMORY_S: f64 = 8.0;
+/// Periods after the last step without a full one before a weak peak is taken as the step.
+const WEAK_WAIT: f64 = 1.8;
 
 /// The world heading the phone faces, in degrees clockwise from world +Y (`atan2(x, y)`, [0, 360)).
 ///
@@ -232,6 +241,10 @@ pub struct StepDetector {
     /// last two steps: a fast change means the phone is being handled, not carried.
     gravity: Vector3<f64>,
     step_down: Recent<Vector3<f64>, 2>,
+    /// Largest weak peak about one period after the last step of the bout (see `weak_rel`).
+    weak: Option<Candidate>,
+    /// The last step was a weak one (no second in a row, and its interval stays out of the period).
+    after_weak: bool,
     /// Reported steps not yet handed out (a few; more right after a bout is confirmed).
     events: Vec<StepEvent>,
     count: u64,
@@ -262,6 +275,7 @@ impl StepDetector {
         fix(&mut p.end_ratio, 1.0, 100.0, d.end_ratio);
         fix(&mut p.max_gap_s, 0.01, 5.0, d.max_gap_s);
         fix(&mut p.handling_deg, 0.0, 180.0, d.handling_deg);
+        fix(&mut p.weak_rel, 0.0, 1.0, d.weak_rel);
         p.confirm_steps = p.confirm_steps.clamp(1, 64);
         let h = 1.0 / p.grid_hz;
         StepDetector {
@@ -286,6 +300,8 @@ impl StepDetector {
             gravity_decay: Decay::new(GRAVITY_TAU_S),
             gravity: Vector3::new(0.0, 0.0, STANDARD_GRAVITY),
             step_down: Recent::new(Vector3::zeros()),
+            weak: None,
+            after_weak: false,
             events: Vec::new(),
             count: 0,
         }
@@ -402,9 +418,17 @@ impl StepDetector {
                 self.on_candidate(c);
             }
         }
+        // No full step within WEAK_WAIT periods: the weak peak was the step (a soft one, or the
+        // walk's closing step). Not twice in a row: a run of weak peaks is not walking.
+        if let Some(w) = self.weak {
+            let due = self.last_step_t + WEAK_WAIT * self.period();
+            if self.in_bout && t > due && self.candidate.is_none_or(|c| c.t > due) {
+                self.emit(w);
+                self.after_weak = true;
+            }
+        }
         if self.in_bout && t - self.last_step_t > self.params.max_interval_s && self.candidate.is_none() {
-            self.in_bout = false;
-            self.intervals.clear();
+            self.end_bout(true);
         }
     }
 
@@ -417,6 +441,16 @@ impl StepDetector {
         let typical = if self.peaks.len() >= 3 { median(self.peaks.iter().map(|&(_, y)| y)).unwrap_or(0.0) } else { 0.0 };
         let threshold = p.min_peak_m_s2.max(p.rel_peak * typical);
         if y < threshold || swing < p.min_swing_m_s2 {
+            let since = (t - self.last_step_t) / self.period();
+            if self.in_bout
+                && !self.after_weak
+                && p.weak_rel > 0.0
+                && (0.6..=1.4).contains(&since)
+                && y >= (0.5 * p.min_peak_m_s2).max(p.weak_rel * typical)
+                && self.weak.is_none_or(|c| y > c.peak)
+            {
+                self.weak = Some(Candidate { t, peak: y, heading: heading_of_travel(&self.attitude), down: self.gravity.normalize() });
+            }
             return;
         }
         self.valley = y;
@@ -464,15 +498,15 @@ impl StepDetector {
                 if fill {
                     // Filled steps stay out of the period estimate: no feedback.
                     self.emit(Candidate { t: self.last_step_t + 0.5 * dt, ..c });
-                } else {
+                } else if !self.after_weak {
                     self.intervals.push(dt);
                 }
                 self.emit(c);
+                self.after_weak = false;
                 return;
             }
-            self.in_bout = false;
-            self.intervals.clear();
-            self.step_down.clear();
+            // When handled, the weak peak is as likely the phone being moved as a step.
+            self.end_bout(!handled);
         }
         if self.pending.last().is_some_and(|l| c.t - l.t > p.max_interval_s) {
             self.pending.clear();
@@ -514,7 +548,20 @@ impl StepDetector {
         ratio(1) <= p.confirm_ratio && (t.len() < 4 || ratio(2) <= p.stride_ratio)
     }
 
+    /// The walk stopped (or the phone is being handled): ends the bout, with the weak peak as its
+    /// closing step when `stopped` (a slow walk times out before `WEAK_WAIT` periods).
+    fn end_bout(&mut self, stopped: bool) {
+        if let Some(c) = self.weak.take().filter(|_| stopped) {
+            self.emit(c);
+        }
+        self.in_bout = false;
+        self.after_weak = false;
+        self.intervals.clear();
+        self.step_down.clear();
+    }
+
     fn emit(&mut self, c: Candidate) {
+        self.weak = None;
         self.last_step_t = c.t;
         self.step_down.push(c.down);
         self.count += 1;
@@ -616,7 +663,8 @@ mod tests {
         }
         let ph = ((t - t0) * step_hz).fract();
         let pulse = 4.0 * (-((ph - 0.15) / 0.07).powi(2)).exp();
-        pulse + 1.2 * (2.0 * PI * ph).cos() - 4.0 * 0.07 * PI.sqrt() * step_hz
+        // Zero mean over a step (the pulse's mean is its area in phase), as a real walk's is.
+        pulse + 1.2 * (2.0 * PI * ph).cos() - 4.0 * 0.07 * PI.sqrt()
     }
 
     /// Runs a synthetic recording at `hz` (±20 % jitter) and returns the reported steps.
@@ -724,10 +772,11 @@ mod tests {
             let k = if n % 8 == 5 { 0.05 } else { 1.0 };
             Vector3::new(0.1 * r.next(), 9.81 + k * walk_accel(t, 2.0, 32.0, 1.8), 0.1 * r.next())
         };
-        // 54 steps, 7 of them weak; the last step (weak) has no successor, so it cannot be filled.
+        // 54 steps, 7 of them weak; the last one (weak) has no successor: a fill cannot find it,
+        // its weak peak can.
         let with = run(60.0, 36.0, weak, |_| UnitQuaternion::identity());
-        assert!((with.len() as i64 - 53).abs() <= 1, "{} steps", with.len());
-        let mut d = StepDetector::new(StepParams { fill_ratio: 0.0, ..StepParams::default() });
+        assert!((with.len() as i64 - 54).abs() <= 1, "{} steps", with.len());
+        let mut d = StepDetector::new(StepParams { fill_ratio: 0.0, weak_rel: 0.0, ..StepParams::default() });
         let mut rng = Lcg(7);
         let mut n = 0;
         for k in 0..(36 * 60) {
@@ -737,7 +786,33 @@ mod tests {
                 n += 1;
             }
         }
-        assert!(n <= 48, "without fill the weak steps are missed: {n}");
+        assert!(n <= 48, "without fill and weak peaks the weak steps are missed: {n}");
+    }
+
+    #[test]
+    fn a_walk_ends_with_its_closing_step_and_no_more() {
+        // 20 steps, then the trailing foot set down one period later with `closing` times the
+        // impact, then a still phone with small noise.
+        let count = |weak_rel: f64, closing: f64| {
+            let mut d = StepDetector::new(StepParams { weak_rel, ..StepParams::default() });
+            let mut rng = Lcg(3);
+            let step_hz = 1.8;
+            // The walk's signal ends where it is zero (phase 0.884), so the cut is no bump.
+            let (t0, t1) = (2.0, 2.0 + 19.884 / step_hz);
+            let t_close = 2.0 + 20.15 / step_hz;
+            for k in 0..(20 * 60) {
+                let t = k as f64 / 60.0;
+                let close = closing * 4.0 * (-((t - t_close) * step_hz / 0.07).powi(2)).exp();
+                let up = 9.81 + walk_accel(t, t0, t1, step_hz) + close + 0.05 * rng.next();
+                d.update(t, Some(&quantize(Vector3::new(0.0, up, 0.0))), &UnitQuaternion::identity());
+                while d.next_event().is_some() {}
+            }
+            d.count()
+        };
+        assert_eq!(count(0.12, 0.0), 20);
+        assert_eq!(count(0.0, 0.15), 20);
+        assert_eq!(count(0.12, 0.15), 21);
+        assert_eq!(count(0.12, 0.6), 21);
     }
 
     #[test]
