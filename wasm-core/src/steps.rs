@@ -36,7 +36,7 @@ pub struct StepParams {
     pub rel_peak: f64,
     /// Least time between two steps, s. Default 0.25 (240 steps/min).
     pub min_interval_s: f64,
-    /// Inside a bout, least time between two steps as a fraction of the current period. Default 0.5.
+    /// Inside a bout, least time between two steps as a fraction of the current period. Default 0.6.
     pub rel_interval: f64,
     /// Longest time between two steps of one bout, s. Default 1.5.
     pub max_interval_s: f64,
@@ -108,7 +108,7 @@ impl Default for StepParams {
             min_swing_m_s2: 1.0,
             rel_peak: 0.3,
             min_interval_s: 0.25,
-            rel_interval: 0.5,
+            rel_interval: 0.6,
             max_interval_s: 1.5,
             confirm_steps: 4,
             confirm_ratio: 1.7,
