@@ -60,7 +60,7 @@ pub struct StepParams {
     /// Inside a bout, when no step comes within 1.8 periods, the largest weaker peak 0.6-1.4
     /// periods after the last step is the step if it reaches this fraction of the median recent
     /// peak (and half `min_peak_m_s2`): a soft step, or the closing step that ends a walk (the
-    /// trailing foot set down), which a fill cannot find. Not twice in a row. 0 = off. Default 0.12.
+    /// trailing foot set down), which a fill cannot find. Not twice in a row. 0 = off. Default 0.06.
     pub weak_rel: f64,
     /// A gap in the input longer than this restarts the detector, s. Default 0.5.
     pub max_gap_s: f64,
@@ -116,7 +116,7 @@ impl Default for StepParams {
             fill_ratio: 1.8,
             end_ratio: 2.6,
             handling_deg: 45.0,
-            weak_rel: 0.12,
+            weak_rel: 0.06,
             max_gap_s: 0.5,
         }
     }
@@ -809,10 +809,10 @@ mod tests {
             }
             d.count()
         };
-        assert_eq!(count(0.12, 0.0), 20);
+        assert_eq!(count(0.06, 0.0), 20);
         assert_eq!(count(0.0, 0.15), 20);
-        assert_eq!(count(0.12, 0.15), 21);
-        assert_eq!(count(0.12, 0.6), 21);
+        assert_eq!(count(0.06, 0.15), 21);
+        assert_eq!(count(0.06, 0.6), 21);
     }
 
     #[test]
