@@ -241,8 +241,9 @@ pub struct StepDetector {
     /// last two steps: a fast change means the phone is being handled, not carried.
     gravity: Vector3<f64>,
     step_down: Recent<Vector3<f64>, 2>,
-    /// Largest weak peak about one period after the last step of the bout (see `weak_rel`).
-    weak: Option<Candidate>,
+    /// Largest weak peak about one period after the last step of the bout (see `weak_rel`), and
+    /// when it becomes the step if no full one came.
+    weak: Option<(Candidate, f64)>,
     /// The last step was a weak one (no second in a row, and its interval stays out of the period).
     after_weak: bool,
     /// Reported steps not yet handed out (a few; more right after a bout is confirmed).
@@ -418,17 +419,18 @@ impl StepDetector {
                 self.on_candidate(c);
             }
         }
-        // No full step within WEAK_WAIT periods: the weak peak was the step (a soft one, or the
-        // walk's closing step). Not twice in a row: a run of weak peaks is not walking.
-        if let Some(w) = self.weak {
-            let due = self.last_step_t + WEAK_WAIT * self.period();
-            if self.in_bout && t > due && self.candidate.is_none_or(|c| c.t > due) {
-                self.emit(w);
-                self.after_weak = true;
+        if self.in_bout {
+            // No full step within WEAK_WAIT periods: the weak peak was the step (a soft one, or the
+            // walk's closing step). Not twice in a row: a run of weak peaks is not walking.
+            if let Some((w, due)) = self.weak.filter(|&(_, due)| t > due) {
+                if self.candidate.is_none_or(|c| c.t > due) {
+                    self.emit(w);
+                    self.after_weak = true;
+                }
             }
-        }
-        if self.in_bout && t - self.last_step_t > self.params.max_interval_s && self.candidate.is_none() {
-            self.end_bout(true);
+            if t - self.last_step_t > self.params.max_interval_s && self.candidate.is_none() {
+                self.end_bout(true);
+            }
         }
     }
 
@@ -441,15 +443,18 @@ impl StepDetector {
         let typical = if self.peaks.len() >= 3 { median(self.peaks.iter().map(|&(_, y)| y)).unwrap_or(0.0) } else { 0.0 };
         let threshold = p.min_peak_m_s2.max(p.rel_peak * typical);
         if y < threshold || swing < p.min_swing_m_s2 {
-            let since = (t - self.last_step_t) / self.period();
+            // Cheap tests first: this runs at every small peak (tremor), walking or not.
             if self.in_bout
                 && !self.after_weak
                 && p.weak_rel > 0.0
-                && (0.6..=1.4).contains(&since)
                 && y >= (0.5 * p.min_peak_m_s2).max(p.weak_rel * typical)
-                && self.weak.is_none_or(|c| y > c.peak)
+                && self.weak.is_none_or(|(c, _)| y > c.peak)
             {
-                self.weak = Some(Candidate { t, peak: y, heading: heading_of_travel(&self.attitude), down: self.gravity.normalize() });
+                let period = self.period();
+                if (0.6..=1.4).contains(&((t - self.last_step_t) / period)) {
+                    let c = Candidate { t, peak: y, heading: heading_of_travel(&self.attitude), down: self.gravity.normalize() };
+                    self.weak = Some((c, self.last_step_t + WEAK_WAIT * period));
+                }
             }
             return;
         }
@@ -551,7 +556,7 @@ impl StepDetector {
     /// The walk stopped (or the phone is being handled): ends the bout, with the weak peak as its
     /// closing step when `stopped` (a slow walk times out before `WEAK_WAIT` periods).
     fn end_bout(&mut self, stopped: bool) {
-        if let Some(c) = self.weak.take().filter(|_| stopped) {
+        if let Some((c, _)) = self.weak.take().filter(|_| stopped) {
             self.emit(c);
         }
         self.in_bout = false;
