@@ -99,7 +99,7 @@ export function detectSteps(rows, params = {}) {
 }
 
 /**
- * Per-file result: {file, position, truth, flicker, gaps, byRate: {60|native: {detected, errorPct,
+ * Per-file result: {file, position, subject, truth, flicker, gaps, byRate: {60|native: {detected, errorPct,
  * outside}}}. `flicker` (true-step intervals under 0.3 s) and `gaps` (intervals of 1.7-2.5 times the
  * median, i.e. a step the foot switches missed) describe the truth's own noise; they are reported,
  * never used to score.
@@ -123,6 +123,7 @@ export async function countSteps(file, { rates = [60, 0], params = {} } = {}) {
   return {
     file,
     position: log.header?.position ?? log.header?.motionType ?? "unknown",
+    subject: log.header?.subject ?? null,
     duration: log.t.length ? log.t[log.t.length - 1] - log.t[0] : 0,
     truth,
     flicker: iv.filter((d) => d < 0.3).length,
@@ -138,17 +139,30 @@ const medianOf = (xs) => {
 };
 const mean = (xs) => (xs.length ? xs.reduce((s, x) => s + x, 0) / xs.length : NaN);
 
-/** Mean absolute count error (%) per position and overall, per rate: {rate: {position: {n, mae}, overall}}. */
+/**
+ * Mean absolute count error (%) per position, per subject and overall, per rate:
+ * {rate: {positions: {position: {n, mae}}, subjects: {...}, overall, corrected, outsidePerFile}}.
+ * `corrected` scores against truth − flicker + gaps (the truth's own noise taken out, a heuristic):
+ * for judging the errors only.
+ */
 export function summarize(rows, rates = [60, 0]) {
   const out = {};
+  const groups = (scored, key, field) => {
+    const g = {};
+    for (const r of scored) if (r[field] !== null && r[field] !== undefined) (g[r[field]] ??= []).push(Math.abs(r.byRate[key].errorPct));
+    return Object.fromEntries(Object.entries(g).map(([p, e]) => [p, { n: e.length, mae: mean(e) }]));
+  };
   for (const hz of rates) {
     const key = hz || "native";
     const scored = rows.filter((r) => r.byRate[key]?.errorPct !== null && r.byRate[key]);
-    const positions = {};
-    for (const r of scored) (positions[r.position] ??= []).push(Math.abs(r.byRate[key].errorPct));
     out[key] = {
-      positions: Object.fromEntries(Object.entries(positions).map(([p, e]) => [p, { n: e.length, mae: mean(e) }])),
+      positions: groups(scored, key, "position"),
+      subjects: groups(scored, key, "subject"),
       overall: { n: scored.length, mae: mean(scored.map((r) => Math.abs(r.byRate[key].errorPct))) },
+      corrected: { n: scored.length, mae: mean(scored.map((r) => {
+        const t = r.truth - r.flicker + r.gaps;
+        return (Math.abs(r.byRate[key].detected - t) / t) * 100;
+      })) },
       outsidePerFile: mean(scored.map((r) => r.byRate[key].outside ?? 0)),
     };
   }
@@ -168,6 +182,12 @@ export function printReport(rows, rates, print = console.log) {
   const positions = [...new Set(rows.map((r) => r.position))];
   for (const p of positions) print(`  ${p.padEnd(20)} ${keys.map((k) => `${k}: ${f(s[k].positions[p]?.mae)}`.padEnd(16)).join(" ")} (${s[keys[0]].positions[p]?.n ?? 0})`);
   print(`  ${"overall".padEnd(20)} ${keys.map((k) => `${k}: ${f(s[k].overall.mae)}`.padEnd(16)).join(" ")} (${s[keys[0]].overall.n})`);
+  const subjects = Object.keys(s[keys[0]].subjects);
+  if (subjects.length > 1) {
+    print("  by subject (a split: parameters chosen on one walker should hold for the others)");
+    for (const p of subjects) print(`    ${p.padEnd(18)} ${keys.map((k) => `${k}: ${f(s[k].subjects[p]?.mae)}`.padEnd(16)).join(" ")} (${s[keys[0]].subjects[p]?.n ?? 0})`);
+  }
+  print(`  against truth - flicker + gaps (for judging only): ${keys.map((k) => `${k}: ${f(s[k].corrected.mae)}`).join(", ")}`);
   print(`  steps outside the true walking span, per file: ${keys.map((k) => `${k}: ${f(s[k].outsidePerFile, 1)}`).join(", ")}`);
   print("  truth noise: flicker = true-step intervals under 0.3 s (a step counted twice), gaps = intervals of 1.7-2.5 median");
   print("  (a step the foot switches missed); shown for judging the errors, not used in them");
