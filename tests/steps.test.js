@@ -14,16 +14,18 @@ const files = existsSync(dir) ? readdirSync(dir).filter((f) => f.endsWith(".json
 
 // Mean absolute count error bounds, % (measured 60 Hz / native in the comment).
 const BOUNDS = {
-  hand: 0.8, // 0.55 / 0.59
-  armband: 2.8, // 2.21 / 2.21 (truth flicker: see docs/STEPS.md)
-  "back pocket": 0.8, // 0.38 / 0.49
-  "front pocket": 1.4, // 0.98 / 0.98
-  "neck pouch": 1.0, // 0.71 / 0.71
-  bag: 2.3, // 1.63 / 1.72
-  "hand, arm swinging": 8.0, // 6.66 / 6.85 (truth flicker)
+  hand: 0.75, // 0.42 / 0.59
+  armband: 2.5, // 1.98 / 1.98 (truth flicker: see docs/STEPS.md)
+  "back pocket": 0.7, // 0.32 / 0.38
+  "front pocket": 1.3, // 0.98 / 0.98
+  "neck pouch": 0.9, // 0.59 / 0.59
+  bag: 1.8, // 1.29 / 1.38
+  "hand, arm swinging": 8.0, // 6.85 / 7.03 (truth flicker)
 };
-const OVERALL = 1.5; // 1.20 / 1.24
-const WORST_FILE = 6; // % except the flicker-heavy files (more than 10 intervals under 0.3 s)
+const OVERALL = 1.35; // 1.07 / 1.15
+// At the browser's 60 Hz, the issue's two figures (targets 1.0 and 0.5 %) more tightly.
+const AT_60 = { overall: 1.15, hand: 0.5 }; // 1.07, 0.42
+const WORST_FILE = 5; // % except the flicker-heavy files (more than 10 intervals under 0.3 s); worst 3.82
 
 test("step counts on the open step recordings, 60 Hz and native", { skip: files.length === 0 && `no data set at ${dir}` }, async () => {
   assert.equal(files.length, 48, "the data set has 48 recordings");
@@ -38,12 +40,14 @@ test("step counts on the open step recordings, 60 Hz and native", { skip: files.
       assert.ok(got.mae <= bound, `${pos} @${key}: ${got.mae.toFixed(2)} % > ${bound} %`);
     }
     assert.ok(s[key].overall.mae <= OVERALL, `overall @${key}: ${s[key].overall.mae.toFixed(2)} % > ${OVERALL} %`);
-    assert.ok(s[key].outsidePerFile <= 1, // 0.6 / 0.6
+    assert.ok(s[key].outsidePerFile <= 0.8, // 0.58 / 0.58
        `steps outside walking @${key}: ${s[key].outsidePerFile} per file`);
     for (const r of rows.filter((r) => r.flicker <= 10)) {
       assert.ok(Math.abs(r.byRate[key].errorPct) <= WORST_FILE, `${r.file} @${key}: ${r.byRate[key].errorPct.toFixed(2)} %`);
     }
   }
+  assert.ok(s[60].overall.mae <= AT_60.overall, `overall @60: ${s[60].overall.mae.toFixed(2)} % > ${AT_60.overall} %`);
+  assert.ok(s[60].positions.hand.mae <= AT_60.hand, `hand @60: ${s[60].positions.hand.mae.toFixed(2)} % > ${AT_60.hand} %`);
 });
 
 test("the detector sees no steps in a still phone and in NaN rows", () => {

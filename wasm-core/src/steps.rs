@@ -10,8 +10,9 @@
 //!    becomes final once no larger peak follows within that spacing.
 //! 4. Steps are only reported inside a walking bout: `confirm_steps` regular candidates in a row
 //!    open a bout and are all reported then (with their own times). Inside a bout a gap of about
-//!    two periods counts one missed weak step; a longer pause ends the bout. This is what keeps
-//!    turning, tilting and small shakes from counting.
+//!    two periods counts one missed weak step, at a weaker peak about one period after the last
+//!    step when there is one (also the step that ends a walk); a longer pause ends the bout. This
+//!    is what keeps turning, tilting and small shakes from counting.
 //! Events therefore arrive a little after the step (≈ 0.3 s, or until the bout is confirmed);
 //! `StepEvent::t` is the time of the step itself. No I/O and no clock; it never panics on NaN,
 //! infinities, huge values or backwards time.
