@@ -113,7 +113,7 @@ pub struct Released {
 #[derive(Clone, Debug)]
 pub struct StillDelay {
     lag_s: f64,
-    held: VecDeque<(Released, bool)>,
+    held: VecDeque<Released>,
     last_motion_t: f64,
 }
 
@@ -133,13 +133,13 @@ impl StillDelay {
         if self.held.len() >= Self::CAPACITY {
             self.held.pop_front();
         }
-        self.held.push_back((Released { t, dt, gyro, still: still_now, rest }, false));
+        self.held.push_back(Released { t, dt, gyro, still: still_now, rest });
     }
 
     /// The next sample at least `lag_s` older than `now`, confirmed against what came after it.
     /// `known_still` (a calibration the user holds still for) confirms it whatever happened.
     pub fn pop(&mut self, now: f64, known_still: bool) -> Option<Released> {
-        let &(front, _) = self.held.front()?;
+        let &front = self.held.front()?;
         if front.t > now - self.lag_s {
             return None;
         }
