@@ -83,7 +83,8 @@ function windows(duration_s, length_s, marks_s) {
 }
 
 async function stillTable(file, { minutes, seed }) {
-  const sim = await writeSimulation(file, { scenario: "still", seed, minutes });
+  const trueBias = new Map();
+  const sim = await writeSimulation(file, { scenario: "still", seed, minutes }, { onRecord: (r) => r.type === "motion" && trueBias.set(r.t, r.bias_rad_s) });
   const rec = await readGyro(file);
   const tau0 = medianInterval(rec.t);
   const t0 = rec.t[0];
@@ -111,7 +112,16 @@ async function stillTable(file, { minutes, seed }) {
         }
         return figuresOf(x, tau0).bias_instability_rad_s;
       });
-    rows.push({ label, method, short: shortW.map(coeff), segments: segW.map(coeff) });
+    // How far the estimate is from the simulated bias (raw: the bias itself), rms over the run.
+    let sq = 0;
+    let n = 0;
+    for (let i = 0; i < rec.t.length; i++) {
+      const b = trueBias.get(rec.t[i]);
+      if (!b || rec.t[i] - t0 < SETTLE_S) continue;
+      for (let a = 0; a < 3; a++) sq += ((est ? est.estimates[i * est.stride + 4 + a] : 0) - b[a]) ** 2;
+      n++;
+    }
+    rows.push({ label, method, short: shortW.map(coeff), segments: segW.map(coeff), biasRms_rad_s: Math.sqrt(sq / Math.max(1, n)) });
     hourCurves[label] = figuresOf(comp[0].filter(Number.isFinite), tau0).curve;
   }
   const rawHour = Object.fromEntries(AXES.map((ax, a) => [ax, figuresOf(rec.gyro[a].filter(Number.isFinite), tau0)]));
@@ -214,6 +224,12 @@ function markdown({ minutes, seed, command, still, p360, realRows, out }) {
   })));
   L.push("");
   L.push("Mean filtering subtracts one constant, to which an Allan deviation is blind, so its rows equal the raw ones; seed and fused subtract an estimate that follows the still output, which removes the slow wander the coefficient measures (and, for a phone that is really still, nothing else).");
+  L.push("");
+  L.push(`### 1c. How near each estimate is to the simulated bias (rms over the run from ${SETTLE_S} s, all axes)`);
+  L.push("");
+  L.push(mdTable(["method", "bias error rms, deg/h", "deg/s"], still.rows.map((r) => [r.label, f1(r.biasRms_rad_s * RAD_S_TO_DEG_H), f2(r.biasRms_rad_s * RAD_S_TO_DEG_H / 3600)])));
+  L.push("");
+  L.push("The coefficient rewards an estimate that moves smoothly, the error an estimate that is right: an offset constant over a window is invisible to the first and counts fully in the second. (raw: the bias itself.)");
   L.push("");
   svgs.push(["allan-still.svg", svgPlot({ title: `Still ${minutes} min: Allan deviation of the raw gyro`, xlabel: "τ (s)", ylabel: "deg/h", xlog: true, ylog: true, series: AXES.map((a, i) => ({ name: a, colour: COLOURS[i], marker: true, points: still.rawHour[a].curve.map((p) => [p.tau_s, p.adev_rad_s * RAD_S_TO_DEG_H]) })) })]);
   svgs.push(["allan-methods.svg", svgPlot({ title: `Still ${minutes} min, axis x: after each compensation`, xlabel: "τ (s)", ylabel: "deg/h", xlog: true, ylog: true, series: Object.entries(still.hourCurves).map(([name, c], i) => ({ name, colour: COLOURS[i], marker: true, points: c.map((p) => [p.tau_s, p.adev_rad_s * RAD_S_TO_DEG_H]) })) })]);
