@@ -532,8 +532,7 @@ impl FusedFilter {
                 p[(j, i)] = p[(i, j)];
             }
         }
-        // A NaN or infinity anywhere makes the sum non-finite.
-        if p.sum().is_finite() && (0..N).all(|i| p[(i, i)] > 0.0) {
+        if p.iter().all(|v| v.is_finite()) && (0..N).all(|i| p[(i, i)] > 0.0) {
             self.p = p;
         } else {
             self.reset_covariance();
