@@ -4,7 +4,7 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { MotionCore, METHODS, wasmMemory } from "../tools/core.js";
-import { pushRows } from "../web/src/core-io.js";
+import { pushRows, MAX_ROWS } from "../web/src/core-io.js";
 import { replayLog } from "../tools/replay.js";
 import { evaluate } from "../tools/eval.js";
 
@@ -24,9 +24,18 @@ test("pushRows (rows in place in the module's memory) gives pushBatch's estimate
     const part = data.subarray(o * 7, Math.min(3000, o + 700) * 7);
     assert.deepEqual(Array.from(pushRows(b, wasmMemory, part)), Array.from(a.pushBatch(part)), `rows from ${o}`);
   }
+  assert.equal(MotionCore.inputStride(), 7);
+  assert.equal(MotionCore.outputStride(), 9);
   assert.equal(pushRows(b, wasmMemory, new Float64Array(0)).length, 0);
-  assert.throws(() => pushRows(b, wasmMemory, new Float64Array(7 * 65537)), /at most 65536/);
+  assert.throws(() => pushRows(b, wasmMemory, new Float64Array(7 * (MAX_ROWS + 1))), /at most 65536/);
+  assert.throws(() => pushRows(b, wasmMemory, new Float64Array(10)), /whole number/);
   assert.equal(b.inputBuffer(1e9), 0, "no room for a billion rows, and no abort");
+  // The rows run once: a second pushInput runs none (it would replay them back in time).
+  const c = new MotionCore("fused");
+  pushRows(c, wasmMemory, data.subarray(0, 700 * 7));
+  const before = Array.from(c.counters());
+  c.pushInput();
+  assert.deepEqual(Array.from(c.counters()), before);
 });
 
 test("batch and single-sample calls agree exactly", () => {

@@ -55,7 +55,7 @@ impl MotionCore {
 
     /// Room for `rows` input rows in the module's memory; returns its address. Fill
     /// `new Float64Array(memory.buffer, address, rows * inputStride)` and call `pushInput`: the
-    /// batch path without copies across the boundary (`web/src/core-io.js` wraps it).
+    /// batch path with one copy in (the rows) and none out (`web/src/core-io.js` wraps it).
     /// More than `MAX_INPUT_ROWS` rows get no room: the address is 0.
     #[wasm_bindgen(js_name = inputBuffer)]
     pub fn input_buffer(&mut self, rows: usize) -> *mut f64 {
@@ -67,11 +67,13 @@ impl MotionCore {
         self.input.as_mut_ptr()
     }
 
-    /// Runs the rows in `inputBuffer`; returns the address of their estimates (`outputStride`
-    /// numbers per row) in the module's memory, valid until the next call on this core.
+    /// Runs the rows in `inputBuffer` (once: a second call runs none); returns the address of
+    /// their estimates (`outputStride` numbers per row) in the module's memory, valid until the
+    /// next call into the module (any call may grow the memory).
     #[wasm_bindgen(js_name = pushInput)]
     pub fn push_input(&mut self) -> *const f64 {
         self.inner.push_batch(&self.input, &mut self.out);
+        self.input.clear();
         self.out.as_ptr()
     }
 
