@@ -48,7 +48,7 @@ pub fn normalized(q: Quaternion<f64>) -> UnitQuaternion<f64> {
 }
 
 /// Exp of the rotation vector `rv` (rad): the unit quaternion turning by |rv| about rv. Below
-/// ~0.06 rad by a series (its norm is off by < 1e-12: callers normalise), else by sin/cos.
+/// ~0.06 rad by a series (its norm is off by < 1.5e-12: callers normalise), else by sin/cos.
 pub fn rotation(rv: &Vector3<f64>) -> UnitQuaternion<f64> {
     let v = rv * 0.5;
     let a2 = v.norm_squared();
@@ -141,20 +141,21 @@ impl Rk4Stepper {
         }
     }
 
-    /// `q` advanced through a held (not yet committed) interval: what to show now, without lag.
-    /// Shown only, never integrated further, so the interval's mean rate is enough: one
-    /// quaternion product instead of an RK4 step (it differs from RK4 by O(h³), ~1e-7 rad).
+    /// `q` advanced through a held (not yet committed) interval: what to show now, without lag
+    /// (also what the tilt low-pass and the step heading see). Never integrated further, so one
+    /// quaternion product does instead of an RK4 step: the rotation vector of a linearly varying
+    /// rate to second order, h(ωa + ωb)/2 + h²/12 (ωa × ωb) (the coning term; within 1e-5 rad of
+    /// RK4 at 60 Hz and 5 rad/s).
     pub fn provisional(&self, q: &UnitQuaternion<f64>, bias: &Vector3<f64>) -> UnitQuaternion<f64> {
         match (self.start, self.mid) {
-            (Some(start), Some(mid)) => turned(q, &((start.w + mid.w) * 0.5 - bias), mid.t - start.t),
+            (Some(start), Some(mid)) => {
+                let (wa, wb, h) = (start.w - bias, mid.w - bias, mid.t - start.t);
+                let rv = (wa + wb) * (0.5 * h) + wa.cross(&wb) * (h * h / 12.0);
+                UnitQuaternion::new_unchecked(q.into_inner() * rotation(&rv).into_inner())
+            }
             _ => *q,
         }
     }
-}
-
-/// `q` turned at the constant body rate `w` for `h` s (the caller normalises).
-fn turned(q: &UnitQuaternion<f64>, w: &Vector3<f64>, h: f64) -> UnitQuaternion<f64> {
-    UnitQuaternion::new_unchecked(q.into_inner() * rotation(&(w * h)).into_inner())
 }
 
 /// RK4 over one interval with the rate linearly interpolated at its middle.
@@ -229,6 +230,21 @@ mod tests {
         let shown = s.provisional(&q, &z);
         assert!((shown.angle() - 0.06).abs() < 1e-9, "held interval is shown");
         assert!((q.angle() - 0.04).abs() < 1e-9, "but not committed");
+    }
+
+    #[test]
+    fn shown_interval_follows_rk4_when_the_rate_changes() {
+        // 60 Hz, a rate swinging from about x to about y at 5 rad/s: the held interval shown
+        // by one product stays within 1e-5 rad of an RK4 step over it.
+        let (wa, wb, h) = (Vector3::new(5.0, 0.0, 0.0), Vector3::new(0.0, 5.0, 0.0), 1.0 / 60.0);
+        let q0 = UnitQuaternion::from_euler_angles(0.3, -0.2, 1.0);
+        let mut s = Rk4Stepper::new(0.3);
+        let mut q = q0;
+        s.push(0.0, wa, &Vector3::zeros(), &mut q);
+        s.push(h, wb, &Vector3::zeros(), &mut q);
+        let rk4 = rk4_step(&q0, &wa, &((wa + wb) * 0.5), &wb, h);
+        let err = s.provisional(&q, &Vector3::zeros()).angle_to(&rk4);
+        assert!(err < 1e-5, "{err:e} rad");
     }
 
     #[test]
