@@ -106,7 +106,8 @@ test("iOS flavour replays to the Android attitude once the core has decided the 
   assert.equal(i.accelSign, -1);
   assert.deepEqual(Array.from(a.times), Array.from(i.times));
   // The iOS core starts again at the flip: the two differ by what the start leaves in the tilt
-  // (measured 1.06°; the raw gyro's bias is still being learnt then).
+  // while the raw gyro's bias is still being learnt (measured 1.06°; 0.74° before fused's
+  // accelerometer low-pass went from 0.5 to 0.15 s and its tilt noise from 0.05 to 0.01 rad).
   let worst = 0;
   for (let k = 0; k < a.times.length; k++) {
     if (a.times[k] - a.times[0] < 3) continue;

@@ -112,7 +112,8 @@ async function stillTable(file, { minutes, seed }) {
         }
         return figuresOf(x, tau0).bias_instability_rad_s;
       });
-    // How far the estimate is from the simulated bias (raw: the bias itself), rms over the run.
+    // How far the estimate is from the simulated bias (raw: the bias itself): rms of the error
+    // vector's length over the run.
     let sq = 0;
     let n = 0;
     for (let i = 0; i < rec.t.length; i++) {
@@ -121,7 +122,7 @@ async function stillTable(file, { minutes, seed }) {
       for (let a = 0; a < 3; a++) sq += ((est ? est.estimates[i * est.stride + 4 + a] : 0) - b[a]) ** 2;
       n++;
     }
-    rows.push({ label, method, short: shortW.map(coeff), segments: segW.map(coeff), biasRms_rad_s: Math.sqrt(sq / Math.max(1, n)) });
+    rows.push({ label, method, short: shortW.map(coeff), segments: segW.map(coeff), biasRms_rad_s: n ? Math.sqrt(sq / n) : NaN });
     hourCurves[label] = figuresOf(comp[0].filter(Number.isFinite), tau0).curve;
   }
   const rawHour = Object.fromEntries(AXES.map((ax, a) => [ax, figuresOf(rec.gyro[a].filter(Number.isFinite), tau0)]));
@@ -225,7 +226,7 @@ function markdown({ minutes, seed, command, still, p360, realRows, out }) {
   L.push("");
   L.push("Mean filtering subtracts one constant, to which an Allan deviation is blind, so its rows equal the raw ones; seed and fused subtract an estimate that follows the still output, which removes the slow wander the coefficient measures (and, for a phone that is really still, nothing else).");
   L.push("");
-  L.push(`### 1c. How near each estimate is to the simulated bias (rms over the run from ${SETTLE_S} s, all axes)`);
+  L.push(`### 1c. How near each estimate is to the simulated bias (rms of the error vector's length over the run from ${SETTLE_S} s)`);
   L.push("");
   L.push(mdTable(["method", "bias error rms, deg/h", "deg/s"], still.rows.map((r) => [r.label, f1(r.biasRms_rad_s * RAD_S_TO_DEG_H), f2(r.biasRms_rad_s * RAD_S_TO_DEG_H / 3600)])));
   L.push("");

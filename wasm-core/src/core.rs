@@ -86,9 +86,9 @@ pub struct MotionCore {
     rest_mean: Option<Vector3<f64>>,
     rest_mean_s: f64,
     rest_decay: Decay,
-    /// Integration time and largest rate since the filter last ran.
+    /// Integration time and largest squared rate since the filter last ran.
     filter_h: f64,
-    filter_rate: f64,
+    filter_rate_sq: f64,
     estimator: Estimator,
     /// Committed attitude (the stepper may hold one more interval).
     q: UnitQuaternion<f64>,
@@ -127,7 +127,7 @@ impl MotionCore {
             rest_mean: None,
             rest_mean_s: 0.0,
             filter_h: 0.0,
-            filter_rate: 0.0,
+            filter_rate_sq: 0.0,
             rest_decay: Decay::new(params.rest.lp_tau_s),
             estimator,
             q: UnitQuaternion::identity(),
@@ -261,7 +261,7 @@ impl MotionCore {
         let mut shown = self.stepper.provisional(&self.q, &bias);
         if let (Some(a), true) = (accel, self.initialized) {
             match &mut self.estimator {
-                Estimator::Fused(f) => f.feed_accel(&shown, &a, dt, rest),
+                Estimator::Fused(f) => f.feed_accel(&shown, &a, dt, self.rest.rest()),
                 _ if t <= self.init_until => self.init_sum += shown * a,
                 _ => {}
             }
@@ -382,13 +382,13 @@ impl MotionCore {
             // The attitude moves every RK4 step; the filter runs every `filter_interval_s` on the
             // steps since (the cost of an 8-state update, not of accuracy, set the interval).
             self.filter_h += adv.h;
-            self.filter_rate = self.filter_rate.max((g - bias).norm_squared());
+            self.filter_rate_sq = self.filter_rate_sq.max((g - bias).norm_squared());
             if self.filter_h < self.params.filter_interval_s && !adv.gap {
                 return;
             }
-            let (h, rate) = (self.filter_h, self.filter_rate.sqrt());
+            let (h, rate) = (self.filter_h, self.filter_rate_sq.sqrt());
             self.filter_h = 0.0;
-            self.filter_rate = 0.0;
+            self.filter_rate_sq = 0.0;
             f.predict(&self.q, h, rate);
             if self.initialized {
                 f.correct_tilt(&mut self.q, h, rest);
@@ -430,7 +430,7 @@ impl MotionCore {
             Estimator::Fused(f) => (f.accel_trusted(), f.large_bias()),
             _ => (false, false),
         };
-        // Unit to well within 1e-9 already, except after a cheap provisional turn (see `turned`).
+        // Unit (‖q‖² within 1e-12) already, except after the provisional turn (see `provisional`).
         let q = if (q.norm_squared() - 1.0).abs() > 1e-12 { crate::integration::normalized(q.into_inner()) } else { q };
         self.latest = Estimate {
             q,

@@ -1,5 +1,6 @@
 //! exp(−dt/τ) for first-order low-pass filters, cached: browser samples come at a nearly fixed
-//! interval, and exp() is a large share of the per-sample cost in WebAssembly.
+//! interval, and exp() is a large share of the per-sample cost in WebAssembly. Intervals near the
+//! cached one use a series about it.
 
 #[derive(Clone, Copy, Debug)]
 pub struct Decay {
@@ -9,8 +10,6 @@ pub struct Decay {
 }
 
 impl Decay {
-    /// Intervals closer than this to the cached one reuse it, s (error < 1e-4/τ).
-    const TOLERANCE_S: f64 = 1e-4;
     /// |dt − cached dt| / τ below this uses a 3rd-order series about the cached value (error < 1e-9).
     const SERIES_X: f64 = 0.01;
 
@@ -22,7 +21,7 @@ impl Decay {
     pub fn at(&mut self, dt: f64) -> f64 {
         let dt = if dt.is_finite() { dt.max(0.0) } else { 0.0 };
         let d = dt - self.dt;
-        if d.abs() <= Self::TOLERANCE_S {
+        if d == 0.0 {
             return self.value;
         }
         // Jittery intervals: exp(−dt/τ) = cached · exp(−d/τ), the second factor by its series.
@@ -46,11 +45,13 @@ mod tests {
     use super::*;
 
     #[test]
-    fn matches_exp_within_tolerance() {
-        let mut d = Decay::new(0.5);
-        for dt in [0.0, 1.0 / 60.0, 0.01671, 0.0175, 0.0155, 0.1, 5.0, -1.0, f64::NAN] {
-            let want = (-(if dt.is_finite() { dt.max(0.0) } else { 0.0 }) / 0.5).exp();
-            assert!((d.at(dt) - want).abs() < 3e-4, "{dt}");
+    fn matches_exp() {
+        let mut d = Decay::new(0.15);
+        // Each interval after the first 1/60 s: the series about it (jitter), or a fresh exp().
+        for dt in [1.0 / 60.0, 0.0175, 0.0155, 0.01671, 0.1, 5.0, 0.0, -1.0, f64::NAN] {
+            let want = (-(if dt.is_finite() { dt.max(0.0) } else { 0.0 }) / 0.15).exp();
+            let got = d.at(dt);
+            assert!((got - want).abs() <= 1e-9 * want, "{dt}: {got} vs {want}");
         }
     }
 }

@@ -26,7 +26,6 @@ type Vn = SVector<f64, N>;
 
 const G: f64 = 9.81;
 
-
 /// Tuning of [`FusedFilter`]; angles in rad, rates in rad/s.
 #[derive(Clone, Copy, Debug)]
 pub struct FusedParams {
@@ -56,9 +55,10 @@ pub struct FusedParams {
     /// Slow tilt measurement error: standard deviation, rad, and correlation time, s.
     pub tilt_error_sigma: f64,
     pub tilt_error_tau_s: f64,
-    /// For `turn_hold_s` after the rate exceeded `turn_rate` (rad/s), tilt residuals correct the
-    /// attitude only, not the tilt-error state: a fresh residual then is mostly integration error
-    /// (scale factor, bias), and the error state would hold it back for `tilt_error_tau_s`.
+    /// For `turn_hold_s` after the rate exceeded `turn_rate` (rad/s), and for `settle_s` after
+    /// initialisation, tilt residuals correct the attitude only, not the tilt-error state: a fresh
+    /// residual then is mostly integration error (scale factor, bias, the start), and the error
+    /// state would hold it back for `tilt_error_tau_s`.
     pub turn_rate: f64,
     pub turn_hold_s: f64,
     /// Tilt updates are rejected beyond this Mahalanobis distance² (χ², 2 dof).
@@ -74,7 +74,7 @@ pub struct FusedParams {
     pub rest_plausible_bias: f64,
     /// Use the platform's absolute orientation as a heading reference.
     pub heading_aid: bool,
-    /// Seconds after initialisation before tilt corrections are watched.
+    /// Seconds after initialisation before tilt corrections are watched (and teach the tilt error).
     pub settle_s: f64,
     /// Time constant of the watched tilt-correction rate, s.
     pub correction_tau_s: f64,
@@ -470,7 +470,8 @@ impl FusedFilter {
 
     /// Kalman update with residual `r`, model `hm` and noise `rm`; rejected (false) when the
     /// Mahalanobis distance² exceeds `gate`. The error state is injected into q, the bias and the
-    /// tilt error; Joseph form keeps P symmetric and positive.
+    /// tilt error. P follows the Joseph form, which holds for the masked gain too (exact in exact
+    /// arithmetic; symmetry by mirroring; a P with a non-positive diagonal is reset).
     fn update<const D: usize>(
         &mut self,
         q: &mut UnitQuaternion<f64>,
