@@ -547,3 +547,38 @@ pub fn wrap(a: f64) -> f64 {
     let w = (a + PI).rem_euclid(2.0 * PI) - PI;
     if w == -PI { PI } else { w }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn masked_update_is_the_joseph_form() {
+        // A full positive definite P, the tilt model, and a gain with rows masked out: the update's
+        // P equals (I − KH) P (I − KH)ᵀ + K R Kᵀ computed directly.
+        let mut f = FusedFilter::new(FusedParams::default());
+        let a = Mn::from_fn(|i, j| ((i * 7 + j * 3) % 11) as f64 * 1e-3 + if i == j { 0.02 } else { 0.0 });
+        f.p = a * a.transpose() + Mn::identity() * 1e-4;
+        let mut hm = SMatrix::<f64, 2, N>::zeros();
+        hm[(0, 1)] = -1.0;
+        hm[(1, 0)] = 1.0;
+        hm[(0, 6)] = 1.0;
+        hm[(1, 7)] = 1.0;
+        let rm = SMatrix::<f64, 2, 2>::identity() * 1e-4;
+        let mask = [true, true, false, false, true, false, true, false];
+        let p0 = f.p;
+        let mut k = p0 * hm.transpose() * (hm * p0 * hm.transpose() + rm).try_inverse().unwrap();
+        for (i, keep) in mask.iter().enumerate() {
+            if !keep {
+                k.row_mut(i).fill(0.0);
+            }
+        }
+        let ikh = Mn::identity() - k * hm;
+        let want = ikh * p0 * ikh.transpose() + k * rm * k.transpose();
+        let mut q = UnitQuaternion::identity();
+        assert!(f.update(&mut q, Vector2::new(0.001, -0.002), hm, rm, f64::INFINITY, mask));
+        let err = (f.p - want).abs().max();
+        assert!(err < 1e-15, "largest difference {err:e}");
+        assert!((q.norm() - 1.0).abs() < 1e-12);
+    }
+}
