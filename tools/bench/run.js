@@ -51,43 +51,25 @@ function once(fn) {
 // Keeps results alive so that no engine can drop the work.
 let sink = 0;
 
-/** Batches in place (web/src/core-io.js: rows into the module's memory, estimates read where
- * the core wrote them), then the steps they produced (the detector is inside). */
-function wasmBatch(method) {
+/** The core fed in batches of BATCH rows by `push(core, batch)` (which returns a number to keep),
+ * then the steps they produced (the detector is inside). */
+function wasmBatches(method, push) {
   return () => {
     const core = new MotionCore(method, true, 0);
     for (let o = 0; o < rows.length; o += BATCH * ROW) {
-      const est = pushRows(core, wasmMemory, rows.subarray(o, Math.min(rows.length, o + BATCH * ROW)));
-      sink += est[est.length - 1] + core.takeSteps().length;
+      sink += push(core, rows.subarray(o, Math.min(rows.length, o + BATCH * ROW))) + core.takeSteps().length;
     }
     core.free();
   };
 }
 
-/** The same through pushBatch, which copies the rows in and every estimate out. */
-function wasmBatchCopy(method) {
-  return () => {
-    const core = new MotionCore(method, true, 0);
-    for (let o = 0; o < rows.length; o += BATCH * ROW) {
-      const est = core.pushBatch(rows.subarray(o, Math.min(rows.length, o + BATCH * ROW)));
-      sink += est[est.length - 1] + core.takeSteps().length;
-    }
-    core.free();
-  };
-}
-
-/** The same batches as the app's frame loop feeds them: only the newest estimate comes back. */
-function wasmBatchLatest(method) {
-  return () => {
-    const core = new MotionCore(method, true, 0);
-    const out = new Float64Array(MotionCore.outputStride());
-    for (let o = 0; o < rows.length; o += BATCH * ROW) {
-      core.pushBatchLatest(rows.subarray(o, Math.min(rows.length, o + BATCH * ROW)), out);
-      sink += out[0] + core.takeSteps().length;
-    }
-    core.free();
-  };
-}
+// In place (web/src/core-io.js: rows into the module's memory, estimates read where the core wrote them).
+const inPlace = (core, batch) => pushRows(core, wasmMemory, batch).at(-1);
+// pushBatch copies the rows in and every estimate out.
+const copying = (core, batch) => core.pushBatch(batch).at(-1);
+// As the app's frame loop: only the newest estimate comes back.
+const latestOut = new Float64Array(MotionCore.outputStride());
+const latest = (core, batch) => (core.pushBatchLatest(batch, latestOut), latestOut[0]);
 
 function wasmSingle(method) {
   return () => {
@@ -118,11 +100,11 @@ function madgwick() {
 // Rounds: every contender once per round, so that a load change on the machine hits all of them;
 // each figure is the minimum over the rounds.
 const js = {
-  wasm_full_batch_ns: wasmBatch("fused"),
-  wasm_gyro_batch_ns: wasmBatch("gyro"),
+  wasm_full_batch_ns: wasmBatches("fused", inPlace),
+  wasm_gyro_batch_ns: wasmBatches("gyro", inPlace),
   wasm_full_single_ns: wasmSingle("fused"),
-  wasm_full_batch_latest_ns: wasmBatchLatest("fused"),
-  wasm_full_batch_copy_ns: wasmBatchCopy("fused"),
+  wasm_full_batch_latest_ns: wasmBatches("fused", latest),
+  wasm_full_batch_copy_ns: wasmBatches("fused", copying),
   js_madgwick_ahrs_ns: madgwick,
   js_rk4_ns: () => (sink += rk4Integrate(rows, ROW)[0]),
 };
