@@ -28,7 +28,8 @@ pub fn rk4_step(
     let k3 = q_dot(&(q0 + k2 * (h / 2.0)), &um);
     let k4 = q_dot(&(q0 + k3 * h), &u4);
     let q1 = q0 + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0);
-    if q1.norm_squared().is_finite() && q1.norm_squared() > 1e-12 {
+    let n2 = q1.norm_squared();
+    if n2.is_finite() && n2 > 1e-12 {
         normalized(q1)
     } else {
         *q
