@@ -504,7 +504,7 @@ impl FusedFilter {
             }
         }
         let dx = k * r;
-        if !dx.iter().all(|v| v.is_finite()) {
+        if !dx.as_slice().iter().all(|v| v.is_finite()) {
             return false;
         }
         let dtheta: Vector3<f64> = dx.fixed_rows::<3>(0).into();
@@ -533,7 +533,7 @@ impl FusedFilter {
                 p[(j, i)] = p[(i, j)];
             }
         }
-        if p.iter().all(|v| v.is_finite()) && (0..N).all(|i| p[(i, i)] > 0.0) {
+        if p.as_slice().iter().all(|v| v.is_finite()) && (0..N).all(|i| p[(i, i)] > 0.0) {
             self.p = p;
         } else {
             self.reset_covariance();
