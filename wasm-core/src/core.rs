@@ -8,7 +8,7 @@ use crate::integration::Rk4Stepper;
 use crate::params::{Method, Params};
 use crate::rest::{RestDetector, StillDelay};
 use crate::decay::Decay;
-use crate::sample::{MotionSample, INPUT_STRIDE};
+use crate::sample::{all_finite, MotionSample, INPUT_STRIDE};
 use crate::steps::{StepDetector, StepEvent};
 use nalgebra::{UnitQuaternion, Vector3};
 
@@ -426,7 +426,7 @@ impl MotionCore {
     }
 
     fn publish(&mut self, shown: &UnitQuaternion<f64>, bias: &Vector3<f64>, rest: bool) {
-        let q = if shown.coords.iter().all(|c| c.is_finite()) { *shown } else { self.latest.q };
+        let q = if all_finite(shown.coords.as_slice()) { *shown } else { self.latest.q };
         let (accel_trusted, large_bias) = match &self.estimator {
             Estimator::Fused(f) => (f.accel_trusted(), f.large_bias()),
             _ => (false, false),
@@ -435,7 +435,7 @@ impl MotionCore {
         let q = if (q.norm_squared() - 1.0).abs() > 1e-12 { crate::integration::normalized(q.into_inner()) } else { q };
         self.latest = Estimate {
             q,
-            bias: if bias.iter().all(|b| b.is_finite()) { *bias } else { Vector3::zeros() },
+            bias: if all_finite(bias.as_slice()) { *bias } else { Vector3::zeros() },
             rest,
             accel_trusted,
             initialized: self.initialized,

@@ -17,6 +17,7 @@
 use crate::decay::Decay;
 use crate::integration::{normalized, rotation};
 use crate::rest::low_pass;
+use crate::sample::all_finite;
 use nalgebra::{SMatrix, SVector, UnitQuaternion, Vector2, Vector3};
 use std::f64::consts::PI;
 
@@ -504,7 +505,7 @@ impl FusedFilter {
             }
         }
         let dx = k * r;
-        if !dx.as_slice().iter().all(|v| v.is_finite()) {
+        if !all_finite(dx.as_slice()) {
             return false;
         }
         let dtheta: Vector3<f64> = dx.fixed_rows::<3>(0).into();
@@ -522,20 +523,22 @@ impl FusedFilter {
         self.tilt_error += Vector2::from(dx.fixed_rows::<2>(6));
         // Joseph form P' = (I − KH) P (I − KH)ᵀ + K R Kᵀ, valid for any (also masked) K. With
         // K = M·K_opt (M zeroes the masked rows) and G = K_opt·(PHᵀ)ᵀ it is P − MG − GM + MGM:
-        // G is subtracted wherever row or column is kept. One symmetric N×N×D product.
-        let mut p = self.p;
-        for i in 0..N {
-            for j in i..N {
+        // G is subtracted wherever row or column is kept. One symmetric N×N×D product, in place
+        // (a P that went non-finite is replaced anyway).
+        let p = &mut self.p;
+        for j in 0..N {
+            for i in 0..=j {
                 if mask[i] || mask[j] {
-                    let g = k_opt.row(i).dot(&c.row(j));
+                    let mut g = 0.0;
+                    for d in 0..D {
+                        g += k_opt[(i, d)] * c[(j, d)];
+                    }
                     p[(i, j)] -= g;
                 }
                 p[(j, i)] = p[(i, j)];
             }
         }
-        if p.as_slice().iter().all(|v| v.is_finite()) && (0..N).all(|i| p[(i, i)] > 0.0) {
-            self.p = p;
-        } else {
+        if !(p.as_slice().iter().all(|v| v.is_finite()) && (0..N).all(|i| p[(i, i)] > 0.0)) {
             self.reset_covariance();
         }
         true

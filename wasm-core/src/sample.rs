@@ -16,12 +16,18 @@ pub struct MotionSample {
     pub accel: Option<Vector3<f64>>,
 }
 
+/// True when every value is finite. Branch-free (x·0 is 0 for a finite x, NaN otherwise): on the
+/// per-sample path nalgebra's element iterator cost more than the arithmetic it guarded.
+pub fn all_finite(v: &[f64]) -> bool {
+    v.iter().map(|x| x * 0.0).sum::<f64>() == 0.0
+}
+
 impl MotionSample {
     /// Reads one row of [`INPUT_STRIDE`] numbers. A vector with any non-finite component is missing.
     pub fn from_row(row: &[f64]) -> Self {
         let vec = |i: usize| {
             let v = Vector3::new(row[i], row[i + 1], row[i + 2]);
-            v.iter().all(|c| c.is_finite()).then_some(v)
+            all_finite(v.as_slice()).then_some(v)
         };
         MotionSample { t: row[0], gyro: vec(1), accel: vec(4) }
     }

@@ -18,6 +18,7 @@
 //! infinities, huge values or backwards time.
 
 use crate::decay::Decay;
+use crate::sample::all_finite;
 use nalgebra::{UnitQuaternion, Vector3};
 
 /// Tuning of [`StepDetector`]. Values out of a sane range (or not finite) fall back to the default.
@@ -333,7 +334,7 @@ impl StepDetector {
     /// Returns the oldest step not yet returned; drain the rest with [`StepDetector::next_event`].
     pub fn update(&mut self, t: f64, accel: Option<&Vector3<f64>>, q: &UnitQuaternion<f64>) -> Option<StepEvent> {
         if let Some(a) = accel {
-            if t.is_finite() && a.iter().all(|c| c.is_finite()) {
+            if t.is_finite() && all_finite(a.as_slice()) {
                 self.attitude = *q;
                 let dt = self.last.map_or(0.0, |(t0, _)| (t - t0).clamp(0.0, 1.0));
                 let a = if a.norm() > MAX_ACCEL { a * (MAX_ACCEL / a.norm()) } else { *a };
