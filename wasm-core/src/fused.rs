@@ -243,21 +243,25 @@ impl FusedFilter {
         let a = q.to_rotation_matrix().into_inner() * -h;
         let phi = self.decays.tilt_error.at(h);
         let m = &mut self.p;
-        let p_tb = m.fixed_view::<3, 3>(0, 3).into_owned();
+        let p_bt = m.fixed_view::<3, 3>(3, 0).into_owned();
         let p_bb = m.fixed_view::<3, 3>(3, 3).into_owned();
-        let p_te = m.fixed_view::<3, 2>(0, 6).into_owned();
         let p_be = m.fixed_view::<3, 2>(3, 6).into_owned();
-        let a_pbb = a * p_bb;
-        let tt = m.fixed_view::<3, 3>(0, 0) + a * p_tb.transpose() + p_tb * a.transpose() + a_pbb * a.transpose();
-        let tb = p_tb + a_pbb;
-        let te = (p_te + a * p_be) * phi;
+        // P'bθ = Pbθ + Pbb Aᵀ, and P'θθ = Pθθ + A Pbθ + Pθb Aᵀ + A Pbb Aᵀ = Pθθ + A Pbθ + (A P'bθ)ᵀ.
+        // (P is kept exactly symmetric, so each block is read from whichever side is cheaper.)
+        let at = a.transpose();
+        let bt = p_bt + p_bb * at;
+        let x = a * p_bt;
+        let y = a * bt;
+        let tt = m.fixed_view::<3, 3>(0, 0) + x + y.transpose();
+        let tt = (tt + tt.transpose()) * 0.5; // symmetric to the last bit
+        let et = (m.fixed_view::<2, 3>(6, 0) + p_be.transpose() * at) * phi;
         let be = p_be * phi;
         let ee = m.fixed_view::<2, 2>(6, 6) * (phi * phi);
         m.fixed_view_mut::<3, 3>(0, 0).copy_from(&tt);
-        m.fixed_view_mut::<3, 3>(0, 3).copy_from(&tb);
-        m.fixed_view_mut::<3, 3>(3, 0).copy_from(&tb.transpose());
-        m.fixed_view_mut::<3, 2>(0, 6).copy_from(&te);
-        m.fixed_view_mut::<2, 3>(6, 0).copy_from(&te.transpose());
+        m.fixed_view_mut::<3, 3>(3, 0).copy_from(&bt);
+        m.fixed_view_mut::<3, 3>(0, 3).copy_from(&bt.transpose());
+        m.fixed_view_mut::<2, 3>(6, 0).copy_from(&et);
+        m.fixed_view_mut::<3, 2>(0, 6).copy_from(&et.transpose());
         m.fixed_view_mut::<3, 2>(3, 6).copy_from(&be);
         m.fixed_view_mut::<2, 3>(6, 3).copy_from(&be.transpose());
         m.fixed_view_mut::<2, 2>(6, 6).copy_from(&ee);
@@ -523,17 +527,14 @@ impl FusedFilter {
         self.tilt_error += Vector2::from(dx.fixed_rows::<2>(6));
         // Joseph form P' = (I − KH) P (I − KH)ᵀ + K R Kᵀ, valid for any (also masked) K. With
         // K = M·K_opt (M zeroes the masked rows) and G = K_opt·(PHᵀ)ᵀ it is P − MG − GM + MGM:
-        // G is subtracted wherever row or column is kept. One symmetric N×N×D product, in place
+        // G is subtracted wherever row or column is kept; its upper triangle, mirrored, in place
         // (a P that went non-finite is replaced anyway).
+        let g = k_opt * c.transpose();
         let p = &mut self.p;
         for j in 0..N {
-            for i in 0..=j {
+            for i in 0..j + 1 {
                 if mask[i] || mask[j] {
-                    let mut g = 0.0;
-                    for d in 0..D {
-                        g += k_opt[(i, d)] * c[(j, d)];
-                    }
-                    p[(i, j)] -= g;
+                    p[(i, j)] -= g[(i, j)];
                 }
                 p[(j, i)] = p[(i, j)];
             }
@@ -583,5 +584,32 @@ mod tests {
         let err = (f.p - want).abs().max();
         assert!(err < 1e-15, "largest difference {err:e}");
         assert!((q.norm() - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn predict_is_f_p_ft_plus_q() {
+        // The block-wise propagation equals F P Fᵀ + Q with the full 8×8 F.
+        let mut f = FusedFilter::new(FusedParams::default());
+        let a = Mn::from_fn(|i, j| ((i * 5 + j * 7) % 13) as f64 * 1e-3 + if i == j { 0.03 } else { 0.0 });
+        f.p = a * a.transpose();
+        let p0 = f.p;
+        let q = UnitQuaternion::from_euler_angles(0.3, -0.7, 2.0);
+        let (h, rate) = (1.0 / 15.0, 1.2);
+        let phi = { f.decays }.tilt_error.at(h); // the series the filter uses (Decay)
+        let mut fm = Mn::identity();
+        fm.fixed_view_mut::<3, 3>(0, 3).copy_from(&(q.to_rotation_matrix().into_inner() * -h));
+        fm[(6, 6)] = phi;
+        fm[(7, 7)] = phi;
+        let mut want = fm * p0 * fm.transpose();
+        let pp = &f.params;
+        let rate_var = (pp.gyro_noise.powi(2) + (pp.gyro_scale_noise * rate).powi(2)) * h;
+        let e = pp.tilt_error_sigma.powi(2) * (1.0 - phi * phi);
+        for (i, v) in [rate_var, rate_var, rate_var, pp.bias_walk.powi(2) * h, pp.bias_walk.powi(2) * h, pp.bias_walk.powi(2) * h, e, e].into_iter().enumerate() {
+            want[(i, i)] += v;
+        }
+        f.predict(&q, h, rate);
+        let err = (f.p - want).abs().max();
+        assert!(err < 1e-15, "largest difference {err:e}");
+        assert_eq!(f.p, f.p.transpose());
     }
 }
