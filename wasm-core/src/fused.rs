@@ -502,6 +502,11 @@ impl FusedFilter {
             return false;
         }
         let k_opt = c * s_inv;
+        // P is finite (every change to it keeps it so), hence PHᵀ is; with a finite gain so is
+        // P − K_opt(PHᵀ)ᵀ, and P needs no check of its own (64 checks cost 6 % of the core in WASM).
+        if !all_finite(k_opt.as_slice()) {
+            return false;
+        }
         let mut k = k_opt;
         for (i, keep) in mask.iter().enumerate() {
             if !keep {
@@ -528,7 +533,7 @@ impl FusedFilter {
         // Joseph form P' = (I − KH) P (I − KH)ᵀ + K R Kᵀ, valid for any (also masked) K. With
         // K = M·K_opt (M zeroes the masked rows) and G = K_opt·(PHᵀ)ᵀ it is P − MG − GM + MGM:
         // G is subtracted wherever row or column is kept; its upper triangle, mirrored, in place
-        // (a P that went non-finite is replaced anyway).
+        // (a P that lost its positive diagonal is replaced anyway).
         let g = k_opt * c.transpose();
         let p = &mut self.p;
         for j in 0..N {
@@ -539,7 +544,7 @@ impl FusedFilter {
                 p[(j, i)] = p[(i, j)];
             }
         }
-        if !(p.as_slice().iter().all(|v| v.is_finite()) && (0..N).all(|i| p[(i, i)] > 0.0)) {
+        if !(0..N).all(|i| p[(i, i)] > 0.0) {
             self.reset_covariance();
         }
         true

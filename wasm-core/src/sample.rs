@@ -19,7 +19,7 @@ pub struct MotionSample {
 /// True when every value is finite. Branch-free (x·0 is 0 for a finite x, NaN otherwise): on the
 /// per-sample path nalgebra's element iterator cost more than the arithmetic it guarded.
 pub fn all_finite(v: &[f64]) -> bool {
-    v.iter().map(|x| x * 0.0).sum::<f64>() == 0.0
+    v.iter().fold(0.0, |s, x| s + x * 0.0) == 0.0
 }
 
 impl MotionSample {
