@@ -218,7 +218,7 @@ impl FusedFilter {
 
     /// A new attitude (re-initialised from the accelerometer): forget attitude errors, keep the bias.
     pub fn reset_attitude(&mut self) {
-        let bias_p = self.p.fixed_view::<3, 3>(3, 3).into_owned();
+        let bias_p = block::<3, 3>(&self.p, 3, 3);
         self.reset_covariance();
         self.p.fixed_view_mut::<3, 3>(3, 3).copy_from(&bias_p);
         self.accel_world_lp = None;
@@ -243,20 +243,20 @@ impl FusedFilter {
         let a = q.to_rotation_matrix().into_inner() * -h;
         let phi = self.decays.tilt_error.at(h);
         let m = &mut self.p;
-        let p_bt = m.fixed_view::<3, 3>(3, 0).into_owned();
-        let p_bb = m.fixed_view::<3, 3>(3, 3).into_owned();
-        let p_be = m.fixed_view::<3, 2>(3, 6).into_owned();
+        let p_bt = block::<3, 3>(m, 3, 0);
+        let p_bb = block::<3, 3>(m, 3, 3);
+        let p_be = block::<3, 2>(m, 3, 6);
         // P'bθ = Pbθ + Pbb Aᵀ, and P'θθ = Pθθ + A Pbθ + Pθb Aᵀ + A Pbb Aᵀ = Pθθ + A Pbθ + (A P'bθ)ᵀ.
         // (P is kept exactly symmetric, so each block is read from whichever side is cheaper.)
         let at = a.transpose();
         let bt = p_bt + p_bb * at;
         let x = a * p_bt;
         let y = a * bt;
-        let tt = m.fixed_view::<3, 3>(0, 0) + x + y.transpose();
+        let tt = block::<3, 3>(m, 0, 0) + x + y.transpose();
         let tt = (tt + tt.transpose()) * 0.5; // symmetric to the last bit
-        let et = (m.fixed_view::<2, 3>(6, 0) + p_be.transpose() * at) * phi;
+        let et = (block::<2, 3>(m, 6, 0) + p_be.transpose() * at) * phi;
         let be = p_be * phi;
-        let ee = m.fixed_view::<2, 2>(6, 6) * (phi * phi);
+        let ee = block::<2, 2>(m, 6, 6) * (phi * phi);
         m.fixed_view_mut::<3, 3>(0, 0).copy_from(&tt);
         m.fixed_view_mut::<3, 3>(3, 0).copy_from(&bt);
         m.fixed_view_mut::<3, 3>(0, 3).copy_from(&bt.transpose());
@@ -549,6 +549,12 @@ impl FusedFilter {
         }
         true
     }
+}
+
+/// A copy of the R×C block of `m` at (r, c). (In WebAssembly a view's `into_owned` and view
+/// arithmetic are out-of-line iterator loops, a tenth of the filter's time; this is inlined.)
+fn block<const R: usize, const C: usize>(m: &Mn, r: usize, c: usize) -> SMatrix<f64, R, C> {
+    SMatrix::from_fn(|i, j| m[(r + i, c + j)])
 }
 
 /// Wraps an angle to (−π, π].
