@@ -4,7 +4,8 @@
 
 #[derive(Clone, Copy, Debug)]
 pub struct Decay {
-    tau: f64,
+    /// 1/τ: a product per call, not a division (the division was most of a call's time).
+    rate: f64,
     dt: f64,
     value: f64,
 }
@@ -14,23 +15,23 @@ impl Decay {
     const SERIES_X: f64 = 0.01;
 
     pub fn new(tau_s: f64) -> Self {
-        Decay { tau: tau_s.max(1e-9), dt: 0.0, value: 1.0 }
+        Decay { rate: 1.0 / tau_s.max(1e-9), dt: 0.0, value: 1.0 }
     }
 
     /// exp(−dt/τ) for dt ≥ 0 (negative or non-finite dt count as 0).
     pub fn at(&mut self, dt: f64) -> f64 {
-        let dt = if dt.is_finite() { dt.max(0.0) } else { 0.0 };
+        let dt = if dt > 0.0 && dt.is_finite() { dt } else { 0.0 };
         let d = dt - self.dt;
         if d == 0.0 {
             return self.value;
         }
         // Jittery intervals: exp(−dt/τ) = cached · exp(−d/τ), the second factor by its series.
-        let x = d / self.tau;
+        let x = d * self.rate;
         if x.abs() < Self::SERIES_X {
             return self.value * (1.0 - x * (1.0 - x * (0.5 - x * (1.0 / 6.0))));
         }
         self.dt = dt;
-        self.value = (-dt / self.tau).exp();
+        self.value = (-dt * self.rate).exp();
         self.value
     }
 

@@ -40,9 +40,14 @@ pub struct RestDetector {
 
 /// First-order low-pass step; the first value initialises the filter.
 pub fn low_pass(state: &mut Option<Vector3<f64>>, x: &Vector3<f64>, dt: f64, decay: &mut Decay) -> Vector3<f64> {
+    low_pass_k(state, x, decay.gain(dt))
+}
+
+/// The same step with its gain `k` given.
+fn low_pass_k(state: &mut Option<Vector3<f64>>, x: &Vector3<f64>, k: f64) -> Vector3<f64> {
     let y = match *state {
         None => *x,
-        Some(y) => y + (x - y) * decay.gain(dt),
+        Some(y) => y + (x - y) * k,
     };
     *state = Some(y);
     y
@@ -57,12 +62,13 @@ impl RestDetector {
     pub fn update(&mut self, dt: f64, gyro: Option<&Vector3<f64>>, accel: Option<&Vector3<f64>>) {
         let p = self.params;
         let mut still = true;
+        let k = self.decay.gain(dt);
         if let Some(g) = gyro {
-            let lp = low_pass(&mut self.gyro_lp, g, dt, &mut self.decay);
+            let lp = low_pass_k(&mut self.gyro_lp, g, k);
             still &= (g - lp).norm_squared() < p.gyro_dev_rad_s.powi(2) && g.norm_squared() < p.gyro_max_rad_s.powi(2);
         }
         if let Some(a) = accel {
-            let lp = low_pass(&mut self.accel_lp, a, dt, &mut self.decay);
+            let lp = low_pass_k(&mut self.accel_lp, a, k);
             still &= (a - lp).norm_squared() < p.accel_dev_m_s2.powi(2);
         }
         self.still_now = still;
