@@ -298,7 +298,7 @@ impl FusedFilter {
             self.reject_tilt(q, h);
             return;
         }
-        let u = a / n;
+        let u = a * (1.0 / n);
         if u.z < 0.5 {
             // Over 60° off (upside down looks like no error at all to the linear model).
             self.reject_tilt(q, h);
@@ -313,7 +313,7 @@ impl FusedFilter {
         hm[(1, 7)] = 1.0;
         let p = &self.params;
         let base = if rest { p.tilt_noise_rest } else { p.tilt_noise };
-        let var = base * base + (p.tilt_disturbance_gain * self.disturbance / G).powi(2);
+        let var = base * base + (p.tilt_disturbance_gain * self.disturbance * (1.0 / G)).powi(2);
         let rm = SMatrix::<f64, 2, 2>::identity() * var;
         // Tilt never corrects the heading through correlations, and teaches the bias only once the
         // bias is known to be large (see `watch_corrections`): measured on real phones, either one

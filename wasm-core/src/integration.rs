@@ -27,7 +27,7 @@ pub fn rk4_step(
     let k2 = q_dot(&(q0 + k1 * (h / 2.0)), &um);
     let k3 = q_dot(&(q0 + k2 * (h / 2.0)), &um);
     let k4 = q_dot(&(q0 + k3 * h), &u4);
-    let q1 = q0 + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0);
+    let q1 = q0 + (k1 + (k2 + k3) * 2.0 + k4) * (h * (1.0 / 6.0));
     let n2 = q1.norm_squared();
     if n2.is_finite() && n2 > 1e-12 {
         normalized(q1)
@@ -151,7 +151,7 @@ impl Rk4Stepper {
         match (self.start, self.mid) {
             (Some(start), Some(mid)) => {
                 let (wa, wb, h) = (start.w - bias, mid.w - bias, mid.t - start.t);
-                let rv = (wa + wb) * (0.5 * h) + wa.cross(&wb) * (h * h / 12.0);
+                let rv = (wa + wb) * (0.5 * h) + wa.cross(&wb) * (h * h * (1.0 / 12.0));
                 UnitQuaternion::new_unchecked(q.into_inner() * rotation(&rv).into_inner())
             }
             _ => *q,

@@ -386,7 +386,7 @@ impl StepDetector {
             }
             let me = m0 + (m - m0) * (edge - t0) / (t - t0);
             self.bin_area += 0.5 * (ma + me) * (edge - ta);
-            let value = self.bin_area / self.h;
+            let value = self.bin_area * self.params.grid_hz;
             self.bin_area = 0.0;
             self.bin_start = edge;
             self.on_grid(edge - 0.5 * self.h, value);
