@@ -17,15 +17,15 @@ const BOUNDS = {
   hand: 0.75, // 0.42 / 0.59
   armband: 2.5, // 1.98 / 1.98 (truth flicker: see docs/STEPS.md)
   "back pocket": 0.7, // 0.32 / 0.38
-  "front pocket": 1.3, // 0.98 / 0.98
-  "neck pouch": 0.9, // 0.59 / 0.59
-  bag: 1.8, // 1.29 / 1.38
+  "front pocket": 1.3, // 1.05 / 1.05
+  "neck pouch": 0.9, // 0.52 / 0.52
+  bag: 1.4, // 0.73 / 1.01
   "hand, arm swinging": 8.0, // 6.85 / 7.03 (truth flicker)
 };
-const OVERALL = 1.35; // 1.07 / 1.15
+const OVERALL = 1.35; // 1.00 / 1.11
 // At the browser's 60 Hz, the issue's two figures (targets 1.0 and 0.5 %) more tightly.
-const AT_60 = { overall: 1.15, hand: 0.5 }; // 1.07, 0.42
-const WORST_FILE = 5; // % except the flicker-heavy files (more than 10 intervals under 0.3 s); worst 3.82
+const AT_60 = { overall: 1.05, hand: 0.5 }; // 1.00, 0.42
+const WORST_FILE = 5; // % except the flicker-heavy files (more than 10 intervals under 0.3 s); worst 2.94
 
 test("step counts on the open step recordings, 60 Hz and native", { skip: files.length === 0 && `no data set at ${dir}` }, async () => {
   assert.equal(files.length, 48, "the data set has 48 recordings");
@@ -40,7 +40,7 @@ test("step counts on the open step recordings, 60 Hz and native", { skip: files.
       assert.ok(got.mae <= bound, `${pos} @${key}: ${got.mae.toFixed(2)} % > ${bound} %`);
     }
     assert.ok(s[key].overall.mae <= OVERALL, `overall @${key}: ${s[key].overall.mae.toFixed(2)} % > ${OVERALL} %`);
-    assert.ok(s[key].outsidePerFile <= 0.8, // 0.58 / 0.58
+    assert.ok(s[key].outsidePerFile <= 0.4, // 0.23 / 0.23
        `steps outside walking @${key}: ${s[key].outsidePerFile} per file`);
     for (const r of rows.filter((r) => r.flicker <= 10)) {
       assert.ok(Math.abs(r.byRate[key].errorPct) <= WORST_FILE, `${r.file} @${key}: ${r.byRate[key].errorPct.toFixed(2)} %`);

@@ -13,6 +13,8 @@
 //!    two periods counts one missed weak step, at a weaker peak about one period after the last
 //!    step when there is one (also the step that ends a walk); a longer pause ends the bout. This
 //!    is what keeps turning, tilting and small shakes from counting.
+//! 5. A bout's steps are reported only while the signal over its last steps repeats itself from
+//!    step to step or stride to stride (`periodicity`): handling the phone at a walking pace does not.
 //! Events therefore arrive a little after the step (≈ 0.3 s, or until the bout is confirmed);
 //! `StepEvent::t` is the time of the step itself. No I/O and no clock; it never panics on NaN,
 //! infinities, huge values or backwards time.
@@ -65,6 +67,12 @@ pub struct StepParams {
     pub weak_rel: f64,
     /// A gap in the input longer than this restarts the detector, s. Default 0.5.
     pub max_gap_s: f64,
+    /// Least periodicity of the signal over a bout's last `confirm_steps` steps for them to be
+    /// reported: the normalized correlation of the band-limited |a| with itself one step and one
+    /// stride earlier, the larger. Below it steps are held back, reported once the signal is
+    /// periodic again and dropped if the bout ends first (handling the phone is irregular,
+    /// walking is not). 0 = off. Default 0.25.
+    pub periodicity: f64,
 }
 
 impl StepParams {
@@ -93,6 +101,7 @@ impl StepParams {
             "handling_deg" => p.handling_deg = value,
             "weak_rel" => p.weak_rel = value,
             "max_gap_s" => p.max_gap_s = value,
+            "periodicity" => p.periodicity = value,
             _ => return Err("unknown step parameter"),
         }
         Ok(())
@@ -119,6 +128,7 @@ impl Default for StepParams {
             handling_deg: 45.0,
             weak_rel: 0.06,
             max_gap_s: 0.5,
+            periodicity: 0.25,
         }
     }
 }
@@ -146,6 +156,10 @@ const PEAK_HISTORY: usize = 6;
 const PEAK_MEMORY_S: f64 = 8.0;
 /// Periods after the last step without a full one before a weak peak is taken as the step.
 const WEAK_WAIT: f64 = 1.8;
+/// Signal kept for the periodicity check, s: a few steps plus a stride, at the slowest walk.
+const HISTORY_S: f64 = 8.0;
+/// Steps held back when a walk stops that still count: its last steps break its rhythm.
+const HELD_AT_END: usize = 2;
 
 /// The world heading the phone faces, in degrees clockwise from world +Y (`atan2(x, y)`, [0, 360)).
 ///
@@ -242,6 +256,9 @@ pub struct StepDetector {
     /// last two steps: a fast change means the phone is being handled, not carried.
     gravity: Vector3<f64>,
     step_down: Recent<Vector3<f64>, 2>,
+    /// Times of the bout's last steps, and the steps held back while the signal is not periodic.
+    step_t: Recent<f64, 8>,
+    held: Vec<Candidate>,
     /// Largest weak peak about one period after the last step of the bout (see `weak_rel`), and
     /// when it becomes the step if no full one came.
     weak: Option<(Candidate, f64)>,
@@ -250,6 +267,8 @@ pub struct StepDetector {
     /// Reported steps not yet handed out (a few; more right after a bout is confirmed).
     events: Vec<StepEvent>,
     count: u64,
+    /// The band-limited signal of the last `HISTORY_S`, for the periodicity check.
+    history: History,
 }
 
 impl StepDetector {
@@ -278,6 +297,7 @@ impl StepDetector {
         fix(&mut p.max_gap_s, 0.01, 5.0, d.max_gap_s);
         fix(&mut p.handling_deg, 0.0, 180.0, d.handling_deg);
         fix(&mut p.weak_rel, 0.0, 1.0, d.weak_rel);
+        fix(&mut p.periodicity, 0.0, 1.0, d.periodicity);
         p.confirm_steps = p.confirm_steps.clamp(1, 64);
         let h = 1.0 / p.grid_hz;
         StepDetector {
@@ -302,10 +322,13 @@ impl StepDetector {
             gravity_decay: Decay::new(GRAVITY_TAU_S),
             gravity: Vector3::new(0.0, 0.0, STANDARD_GRAVITY),
             step_down: Recent::new(Vector3::zeros()),
+            step_t: Recent::new(0.0),
+            held: Vec::new(),
             weak: None,
             after_weak: false,
             events: Vec::new(),
             count: 0,
+            history: History::new((HISTORY_S * p.grid_hz).ceil() as usize + 1),
         }
     }
 
@@ -413,6 +436,7 @@ impl StepDetector {
         }
         self.valley = self.valley.min(y1);
         self.prev = [y1, y];
+        self.history.push(t, y);
         // A candidate is final once nothing larger can replace it.
         if let Some(c) = self.candidate {
             if t - c.t > self.spacing() {
@@ -554,24 +578,118 @@ impl StepDetector {
         ratio(1) <= p.confirm_ratio && (t.len() < 4 || ratio(2) <= p.stride_ratio)
     }
 
+    /// How periodic the signal is across the peaks at times `t` (oldest first): its normalized
+    /// correlation with itself one step and one stride (left and right steps may differ) earlier,
+    /// the larger.
+    fn periodicity(&self, t: &[f64]) -> f64 {
+        let n = t.len();
+        if n < 3 {
+            return 1.0;
+        }
+        let (t0, t1) = (t[0], t[n - 1]);
+        let step = (t1 - t0) / (n - 1) as f64;
+        let stride = t[2..].iter().zip(t).map(|(b, a)| b - a).sum::<f64>() / (n - 2) as f64;
+        self.history.correlation(t0, t1, step, self.h).max(self.history.correlation(t0, t1, stride, self.h))
+    }
+
     /// The walk stopped (or the phone is being handled): ends the bout, with the weak peak as its
     /// closing step when `stopped` (a slow walk times out before `WEAK_WAIT` periods).
     fn end_bout(&mut self, stopped: bool) {
         if let Some((c, _)) = self.weak.take().filter(|_| stopped) {
             self.emit(c);
         }
+        if stopped && self.held.len() <= HELD_AT_END {
+            for c in std::mem::take(&mut self.held) {
+                self.report(c);
+            }
+        }
+        self.held.clear();
         self.in_bout = false;
         self.after_weak = false;
         self.intervals.clear();
         self.step_down.clear();
+        self.step_t.clear();
     }
 
+    /// A step of the bout: reported when the signal over the bout's last `confirm_steps` steps
+    /// is periodic (with the steps held back before it), else held back.
     fn emit(&mut self, c: Candidate) {
         self.weak = None;
         self.last_step_t = c.t;
         self.step_down.push(c.down);
+        self.step_t.push(c.t);
+        let p = &self.params;
+        if p.periodicity > 0.0 {
+            let k = p.confirm_steps.clamp(3, 8);
+            let n = self.step_t.len();
+            let t: Vec<f64> = self.step_t.iter().skip(n.saturating_sub(k)).copied().collect();
+            if n < k || self.periodicity(&t) < p.periodicity {
+                self.held.push(c);
+                return;
+            }
+        }
+        for h in std::mem::take(&mut self.held) {
+            self.report(h);
+        }
+        self.report(c);
+    }
+
+    fn report(&mut self, c: Candidate) {
         self.count += 1;
         self.events.push(StepEvent { t: c.t, cadence_spm: 60.0 / self.period(), heading_deg: c.heading });
+    }
+}
+
+/// The last values of a signal on the grid, the newest at `t_last`.
+#[derive(Clone, Debug)]
+struct History {
+    y: Vec<f64>,
+    next: usize,
+    filled: usize,
+    t_last: f64,
+}
+
+impl History {
+    fn new(len: usize) -> Self {
+        History { y: vec![0.0; len.max(1)], next: 0, filled: 0, t_last: 0.0 }
+    }
+
+    fn push(&mut self, t: f64, y: f64) {
+        self.y[self.next] = y;
+        self.next = (self.next + 1) % self.y.len();
+        self.filled = (self.filled + 1).min(self.y.len());
+        self.t_last = t;
+    }
+
+    /// The value `k` grid steps before the newest.
+    fn back(&self, k: usize) -> f64 {
+        let len = self.y.len();
+        self.y[(self.next + len - 1 - k % len) % len]
+    }
+
+    /// Normalized correlation of the signal over [t0, t1] (the part still kept) with the signal
+    /// `lag` s earlier; 1 when less than a lag of it is kept (no evidence either way), 0 when flat.
+    fn correlation(&self, t0: f64, t1: f64, lag: f64, h: f64) -> f64 {
+        let k = |t: f64| ((self.t_last - t) / h).round();
+        let shift = (lag / h).round();
+        let last = k(t1).max(0.0);
+        let first = k(t0).min(self.filled as f64 - shift - 1.0);
+        if !(shift >= 1.0 && first >= last + shift) {
+            return 1.0;
+        }
+        let (first, last, shift) = (first as usize, last as usize, shift as usize);
+        let (mut sx, mut sy, mut sxx, mut syy, mut sxy) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        for i in last..=first {
+            let (x, y) = (self.back(i), self.back(i + shift));
+            sx += x;
+            sy += y;
+            sxx += x * x;
+            syy += y * y;
+            sxy += x * y;
+        }
+        let n = (first - last + 1) as f64;
+        let (vx, vy) = (sxx - sx * sx / n, syy - sy * sy / n);
+        if vx * vy > 1e-12 { (sxy - sx * sy / n) / (vx * vy).sqrt() } else { 0.0 }
     }
 }
 
@@ -873,6 +991,40 @@ mod tests {
             }
         }
         assert!(n >= 4, "without the handling check the bumps are a walk: {n}");
+    }
+
+    #[test]
+    fn irregular_jolts_at_a_walking_pace_are_not_a_walk() {
+        // A bag being opened: seven jolts 0.36-0.66 s apart, regular enough to open a bout
+        // (interval ratio ≤ 1.7, stride ratio ≤ 1.3), each of its own shape; the phone steady.
+        let jolt = |t: f64| -> f64 {
+            let gaps = [0.46, 0.36, 0.6, 0.66, 0.54, 0.4];
+            let heights = [1.5, 3.5, 3.1, 1.5, 4.0, 2.0, 1.6];
+            let widths = [0.04, 0.1, 0.06, 0.12, 0.08, 0.05, 0.1];
+            // Each followed (or not) by a drop of its own depth and delay: the bag's content shifting.
+            let drops = [(0.25, 3.0), (0.0, 0.0), (0.15, 2.0), (0.3, 1.5), (0.0, 0.0), (0.2, 3.0), (0.3, 2.5)];
+            let mut t0 = 2.0;
+            let mut a = 0.0;
+            for i in 0..heights.len() {
+                a += heights[i] * (-((t - t0) / widths[i]).powi(2)).exp();
+                a -= drops[i].1 * (-((t - t0 - drops[i].0) / 0.08).powi(2)).exp();
+                t0 += gaps.get(i).copied().unwrap_or(0.0);
+            }
+            a
+        };
+        let accel = |t: f64, r: &mut Lcg| Vector3::new(0.1 * r.next(), 9.81 + jolt(t), 0.5 + 0.1 * r.next());
+        let found = run(60.0, 10.0, accel, |_| UnitQuaternion::identity());
+        assert!(found.is_empty(), "{:?}", found.iter().map(|e| e.t).collect::<Vec<_>>());
+        let mut d = StepDetector::new(StepParams { periodicity: 0.0, ..StepParams::default() });
+        let (mut rng, mut n) = (Lcg(1), 0);
+        for k in 0..(10 * 60) {
+            let t = k as f64 / 60.0;
+            n += d.update(t, Some(&quantize(accel(t, &mut rng))), &UnitQuaternion::identity()).is_some() as usize;
+            while d.next_event().is_some() {
+                n += 1;
+            }
+        }
+        assert!(n >= 4, "without the periodicity check the jolts are a walk: {n}");
     }
 
     #[test]
