@@ -657,8 +657,13 @@ impl History {
 
     fn push(&mut self, t: f64, y: f64) {
         self.y[self.next] = y;
-        self.next = (self.next + 1) % self.y.len();
-        self.filled = (self.filled + 1).min(self.y.len());
+        self.next += 1;
+        if self.next == self.y.len() {
+            self.next = 0;
+        }
+        if self.filled < self.y.len() {
+            self.filled += 1;
+        }
         self.t_last = t;
     }
 
