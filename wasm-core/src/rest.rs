@@ -145,11 +145,10 @@ impl StillDelay {
     /// The next sample at least `lag_s` older than `now`, confirmed against what came after it.
     /// `known_still` (a calibration the user holds still for) confirms it whatever happened.
     pub fn pop(&mut self, now: f64, known_still: bool) -> Option<Released> {
-        let &front = self.held.front()?;
-        if front.t > now - self.lag_s {
+        if self.held.front()?.t > now - self.lag_s {
             return None;
         }
-        self.held.pop_front();
+        let front = self.held.pop_front()?;
         let quiet_since = self.last_motion_t < front.t;
         Some(Released { still: known_still || (front.still && quiet_since), rest: known_still || (front.rest && quiet_since), ..front })
     }
