@@ -130,6 +130,9 @@ for (let round = 0; round < REPEATS; round++) {
     const n = JSON.parse(run.stdout.trim().split("\n").at(-1));
     r.native_full_ns = Math.min(r.native_full_ns ?? Infinity, n.full_ns);
     r.native_gyro_ns = Math.min(r.native_gyro_ns ?? Infinity, n.gyro_ns);
+    // The child process leaves the caches cold for whichever contender comes next (measured: the
+    // first one's figure rose by a fifth): one untimed pass of each before the next round.
+    for (const fn of Object.values(js)) fn();
   }
 }
 const ratio = (a, b) => (Number.isFinite(a) && Number.isFinite(b) && b > 0 ? a / b : null);
