@@ -321,9 +321,8 @@ impl FusedFilter {
         let learn = self.large_bias || rest;
         let e_learn = self.since_turn_s > p.turn_hold_s && self.since_init_s > p.settle_s;
         let mask = [true, true, false, learn, learn, learn, e_learn, e_learn];
-        let before = *q;
-        if self.update(q, r, hm, rm, p.tilt_gate, mask) {
-            self.watch_corrections(&before, q, h);
+        if let Some(dtheta) = self.update(q, r, hm, rm, p.tilt_gate, mask) {
+            self.watch_corrections(&dtheta, h);
             self.accel_trusted = true;
             self.tilt_rejected_s = 0.0;
         } else {
@@ -333,17 +332,14 @@ impl FusedFilter {
 
     /// A bias of several deg/s shows as a steady tilt correction of that rate; the accelerometer's
     /// own slow errors stay well below it. Past `large_bias_rate` for a while, learn the bias from tilt.
-    fn watch_corrections(&mut self, before: &UnitQuaternion<f64>, after: &UnitQuaternion<f64>, h: f64) {
+    fn watch_corrections(&mut self, dtheta: &Vector3<f64>, h: f64) {
         self.since_init_s += h;
         if self.large_bias || self.since_init_s < self.params.settle_s || h <= 0.0 {
             return;
         }
-        // Corrections are small: the rotation vector is twice the quaternion's imaginary part.
-        let d = after * before.inverse();
-        let c = d.imag() * (2.0 * d.w.signum() / h);
         let k = self.decays.correction.gain(h);
-        self.correction_rate += (Vector2::new(c.x, c.y) - self.correction_rate) * k;
-        if self.correction_rate.norm() > self.params.large_bias_rate {
+        self.correction_rate += (Vector2::new(dtheta.x, dtheta.y) * (1.0 / h) - self.correction_rate) * k;
+        if self.correction_rate.norm_squared() > self.params.large_bias_rate.powi(2) {
             self.enter_large_bias();
         }
     }
@@ -406,7 +402,7 @@ impl FusedFilter {
             self.enter_large_bias();
         }
         let gate = if plausible { f64::INFINITY } else { self.params.rest_gate };
-        if self.update(q, r, hm, rm, gate, [true; N]) {
+        if self.update(q, r, hm, rm, gate, [true; N]).is_some() {
             self.rest_rejected_s = 0.0;
             return;
         }
@@ -473,8 +469,8 @@ impl FusedFilter {
         self.accel_world_lp = None;
     }
 
-    /// Kalman update with residual `r`, model `hm` and noise `rm`; rejected (false) when the
-    /// Mahalanobis distance² exceeds `gate`. The error state is injected into q, the bias and the
+    /// Kalman update with residual `r`, model `hm` and noise `rm`; rejected (None) when the
+    /// Mahalanobis distance² exceeds `gate`, else the attitude correction applied (rad, world frame). The error state is injected into q, the bias and the
     /// tilt error. P follows the Joseph form, which holds for the masked gain too (exact in exact
     /// arithmetic; symmetry by mirroring; a P with a non-positive diagonal is reset).
     fn update<const D: usize>(
@@ -485,7 +481,7 @@ impl FusedFilter {
         rm: SMatrix<f64, D, D>,
         gate: f64,
         mask: [bool; N],
-    ) -> bool {
+    ) -> Option<Vector3<f64>> {
         // P Hᵀ from H's few non-zero entries (each row picks one or two states).
         let mut c = SMatrix::<f64, N, D>::zeros();
         for d in 0..D {
@@ -497,15 +493,15 @@ impl FusedFilter {
             }
         }
         let s = hm * c + rm;
-        let Some(s_inv) = s.try_inverse() else { return false };
+        let Some(s_inv) = s.try_inverse() else { return None };
         if !((r.transpose() * s_inv * r)[0] <= gate) {
-            return false;
+            return None;
         }
         let k_opt = c * s_inv;
         // P is finite (every change to it keeps it so), hence PHᵀ is; with a finite gain so is
         // P − K_opt(PHᵀ)ᵀ, and P needs no check of its own (64 checks cost 6 % of the core in WASM).
         if !all_finite(k_opt.as_slice()) {
-            return false;
+            return None;
         }
         let mut k = k_opt;
         for (i, keep) in mask.iter().enumerate() {
@@ -515,11 +511,11 @@ impl FusedFilter {
         }
         let dx = k * r;
         if !all_finite(dx.as_slice()) {
-            return false;
+            return None;
         }
         let dtheta: Vector3<f64> = dx.fixed_rows::<3>(0).into();
         if dtheta.norm_squared() > PI * PI {
-            return false;
+            return None;
         }
         let rot = rotation(&dtheta);
         *q = normalized(rot.into_inner() * q.into_inner());
@@ -547,7 +543,7 @@ impl FusedFilter {
         if !(0..N).all(|i| p[(i, i)] > 0.0) {
             self.reset_covariance();
         }
-        true
+        Some(dtheta)
     }
 }
 
@@ -591,7 +587,7 @@ mod tests {
         let ikh = Mn::identity() - k * hm;
         let want = ikh * p0 * ikh.transpose() + k * rm * k.transpose();
         let mut q = UnitQuaternion::identity();
-        assert!(f.update(&mut q, Vector2::new(0.001, -0.002), hm, rm, f64::INFINITY, mask));
+        assert!(f.update(&mut q, Vector2::new(0.001, -0.002), hm, rm, f64::INFINITY, mask).is_some());
         let err = (f.p - want).abs().max();
         assert!(err < 1e-15, "largest difference {err:e}");
         assert!((q.norm() - 1.0).abs() < 1e-12);
