@@ -210,11 +210,9 @@ impl MotionCore {
         if !chunks.remainder().is_empty() {
             self.counters.ignored += 1;
         }
-        out.reserve(rows.len() / INPUT_STRIDE * OUTPUT_STRIDE);
-        let mut buf = [0.0; OUTPUT_STRIDE];
-        for row in chunks {
-            self.push(&MotionSample::from_row(row)).write(&mut buf);
-            out.extend_from_slice(&buf);
+        out.resize(rows.len() / INPUT_STRIDE * OUTPUT_STRIDE, 0.0);
+        for (row, est) in chunks.zip(out.chunks_exact_mut(OUTPUT_STRIDE)) {
+            self.push(&MotionSample::from_row(row)).write(est);
         }
     }
 
