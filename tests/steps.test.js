@@ -20,9 +20,9 @@ const BOUNDS = {
   "front pocket": 1.3, // 1.05 / 1.05
   "neck pouch": 0.9, // 0.52 / 0.52
   bag: 1.4, // 0.73 / 1.01
-  "hand, arm swinging": 8.0, // 6.85 / 7.03 (truth flicker)
+  "hand, arm swinging": 8.0, // 6.85 / 6.85 (truth flicker)
 };
-const OVERALL = 1.35; // 1.00 / 1.11
+const OVERALL = 1.35; // 1.00 / 1.10
 // At the browser's 60 Hz, the two figures (targets 1.0 and 0.5 %) more tightly.
 const AT_60 = { overall: 1.05, hand: 0.5 }; // 1.00, 0.42
 const WORST_FILE = 5; // % except the flicker-heavy files (more than 10 intervals under 0.3 s); worst 2.94

@@ -19,7 +19,6 @@
 //! `StepEvent::t` is the time of the step itself. No I/O and no clock; it never panics on NaN,
 //! infinities, huge values or backwards time.
 
-use crate::decay::Decay;
 use crate::sample::all_finite;
 use nalgebra::{UnitQuaternion, Vector3};
 
@@ -252,9 +251,11 @@ pub struct StepDetector {
     attitude: UnitQuaternion<f64>,
     /// Baseline low-pass gain per grid step.
     baseline_alpha: f64,
-    gravity_decay: Decay,
-    /// Accelerometer low-passed with `GRAVITY_TAU_S` (device frame), and the directions of the
-    /// last two steps: a fast change means the phone is being handled, not carried.
+    /// The latest reading (clipped), and its low-pass with `GRAVITY_TAU_S` on the grid (device
+    /// frame; per grid step, not per sample: the same filter at a fifth of the cost), and the
+    /// directions of the last two steps: a fast change means the phone is being handled, not carried.
+    accel: Vector3<f64>,
+    gravity_alpha: f64,
     gravity: Vector3<f64>,
     step_down: Recent<Vector3<f64>, 2>,
     /// Times of the bout's last steps, and the steps held back while the signal is not periodic.
@@ -320,7 +321,8 @@ impl StepDetector {
             peaks: Recent::new((0.0, 0.0)),
             attitude: UnitQuaternion::identity(),
             baseline_alpha: 1.0 - (-h / p.baseline_tau_s.max(h)).exp(),
-            gravity_decay: Decay::new(GRAVITY_TAU_S),
+            accel: Vector3::new(0.0, 0.0, STANDARD_GRAVITY),
+            gravity_alpha: 1.0 - (-h / GRAVITY_TAU_S).exp(),
             gravity: Vector3::new(0.0, 0.0, STANDARD_GRAVITY),
             step_down: Recent::new(Vector3::zeros()),
             step_t: Recent::new(0.0),
@@ -359,10 +361,9 @@ impl StepDetector {
         if let Some(a) = accel {
             if t.is_finite() && all_finite(a.as_slice()) {
                 self.attitude = *q;
-                let dt = self.last.map_or(0.0, |(t0, _)| (t - t0).clamp(0.0, 1.0));
-                let a = if a.norm() > MAX_ACCEL { a * (MAX_ACCEL / a.norm()) } else { *a };
-                self.gravity += (a - self.gravity) * self.gravity_decay.gain(dt);
-                self.feed(t, a.norm());
+                let n = a.norm();
+                self.accel = if n > MAX_ACCEL { a * (MAX_ACCEL / n) } else { *a };
+                self.feed(t, if n > MAX_ACCEL { MAX_ACCEL } else { n });
             }
         }
         (!self.events.is_empty()).then(|| self.events.remove(0))
@@ -430,6 +431,7 @@ impl StepDetector {
             self.prev = [0.0; 2];
         }
         self.baseline += (m - self.baseline) * self.baseline_alpha;
+        self.gravity += (self.accel - self.gravity) * self.gravity_alpha;
         let y = self.lp.step(m) - self.baseline;
         let [y2, y1] = self.prev;
         if y1 > y2 && y1 >= y {
