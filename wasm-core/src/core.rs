@@ -354,22 +354,28 @@ impl MotionCore {
     fn integrate(&mut self, t: f64, dt: f64, g: Vector3<f64>, rest: bool, calibrating: bool) {
         self.still_delay.push(t, dt, g, self.rest.still_now(), rest);
         let mut rest_confirmed = false;
-        while let Some(r) = self.still_delay.pop(t, calibrating) {
-            match &mut self.estimator {
-                Estimator::Gyro => {}
-                Estimator::Static(s) => s.update(r.dt, &r.gyro, r.still),
-                Estimator::Seed(s) => s.update(r.dt, &r.gyro, r.rest),
-                Estimator::Fused(_) if r.rest => {
+        // Two loops, not one with a match inside: in WebAssembly the other estimators' code in the
+        // loop body slowed fused's (by 1-2 % of the core's time).
+        if let Estimator::Fused(_) = self.estimator {
+            while let Some(r) = self.still_delay.pop(t, calibrating) {
+                if r.rest {
                     crate::rest::low_pass(&mut self.rest_mean, &r.gyro, r.dt, &mut self.rest_decay);
                     self.rest_mean_s += r.dt;
-                }
-                Estimator::Fused(_) => {
+                } else {
                     self.rest_mean = None;
                     self.rest_mean_s = 0.0;
                 }
+                // The mean is a measurement once it has averaged over its own time constant.
+                rest_confirmed = r.rest && self.rest_mean_s >= self.params.rest.lp_tau_s;
             }
-            // The mean is a measurement once it has averaged over its own time constant.
-            rest_confirmed = r.rest && self.rest_mean_s >= self.params.rest.lp_tau_s;
+        } else {
+            while let Some(r) = self.still_delay.pop(t, calibrating) {
+                match &mut self.estimator {
+                    Estimator::Static(s) => s.update(r.dt, &r.gyro, r.still),
+                    Estimator::Seed(s) => s.update(r.dt, &r.gyro, r.rest),
+                    Estimator::Gyro | Estimator::Fused(_) => {}
+                }
+            }
         }
         let bias = self.bias();
         let adv = self.stepper.push(t, g, &bias, &mut self.q);
