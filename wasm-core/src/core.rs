@@ -420,7 +420,6 @@ impl MotionCore {
         }
     }
 
-    #[inline]
     fn bias(&self) -> Vector3<f64> {
         match &self.estimator {
             Estimator::Gyro => Vector3::zeros(),

@@ -4,7 +4,7 @@
 
 #[derive(Clone, Copy, Debug)]
 pub struct Decay {
-    /// 1/τ: a product per call, not a division (the division was most of a call's time).
+    /// 1/τ: a product per call instead of a division.
     rate: f64,
     dt: f64,
     value: f64,

@@ -499,7 +499,7 @@ impl FusedFilter {
         }
         let k_opt = c * s_inv;
         // P is finite (every change to it keeps it so), hence PHᵀ is; with a finite gain so is
-        // P − K_opt(PHᵀ)ᵀ, and P needs no check of its own (64 checks cost 6 % of the core in WASM).
+        // P − K_opt(PHᵀ)ᵀ, and P needs no check of its own (its 64 checks were 6 % of the core's instructions in WASM).
         if !all_finite(k_opt.as_slice()) {
             return None;
         }
@@ -548,7 +548,7 @@ impl FusedFilter {
 }
 
 /// A copy of the R×C block of `m` at (r, c). (In WebAssembly a view's `into_owned` and view
-/// arithmetic are out-of-line iterator loops, a tenth of the filter's time; this is inlined.)
+/// arithmetic became calls to an out-of-line iterator loop; this is inlined.)
 fn block<const R: usize, const C: usize>(m: &Mn, r: usize, c: usize) -> SMatrix<f64, R, C> {
     SMatrix::from_fn(|i, j| m[(r + i, c + j)])
 }

@@ -32,3 +32,18 @@ impl MotionSample {
         MotionSample { t: row[0], gyro: vec(1), accel: vec(4) }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn all_finite_finds_any_nan_or_infinity() {
+        assert!(all_finite(&[1.0, -2.5e300, 0.0, -0.0]) && all_finite(&[]));
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            assert!(!all_finite(&[1.0, bad, 2.0]), "{bad}");
+        }
+        let s = MotionSample::from_row(&[0.5, 0.1, f64::NAN, 0.3, 0.0, 9.8, 0.1]);
+        assert!(s.gyro.is_none() && s.accel.is_some());
+    }
+}

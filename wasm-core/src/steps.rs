@@ -251,9 +251,9 @@ pub struct StepDetector {
     attitude: UnitQuaternion<f64>,
     /// Baseline low-pass gain per grid step.
     baseline_alpha: f64,
-    /// The latest reading (clipped), and its low-pass with `GRAVITY_TAU_S` on the grid (device
-    /// frame; per grid step, not per sample: the same filter at a fifth of the cost), and the
-    /// directions of the last two steps: a fast change means the phone is being handled, not carried.
+    /// The latest reading (clipped); its low-pass with `GRAVITY_TAU_S` (device frame), once per
+    /// grid step with a fixed gain rather than per sample with a varying one; and the directions
+    /// of the last two steps: a fast change means the phone is being handled, not carried.
     accel: Vector3<f64>,
     gravity_alpha: f64,
     gravity: Vector3<f64>,

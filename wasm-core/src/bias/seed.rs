@@ -117,8 +117,6 @@ impl SeedBias {
     }
 
     /// The bias to subtract, rad/s: the filter's estimate, or the mean of the still samples so far.
-    // Out of line: inlined, its loops made the core's per-sample `bias()` calls costly in WASM.
-    #[inline(never)]
     pub fn bias(&self) -> Vector3<f64> {
         match &self.axes {
             Some(a) => Vector3::new(a[0].bias(), a[1].bias(), a[2].bias()),
