@@ -625,8 +625,7 @@ impl StepDetector {
         if p.periodicity > 0.0 {
             let k = p.confirm_steps.clamp(3, 8);
             let n = self.step_t.len();
-            let t: Vec<f64> = self.step_t.iter().skip(n.saturating_sub(k)).copied().collect();
-            if n < k || self.periodicity(&t) < p.periodicity {
+            if n < k || self.periodicity(&self.step_t.as_slice()[n - k..]) < p.periodicity {
                 self.held.push(c);
                 return;
             }
@@ -743,6 +742,10 @@ impl<T: Copy, const N: usize> Recent<T, N> {
 
     fn iter(&self) -> impl Iterator<Item = &T> {
         self.v[..self.n].iter()
+    }
+
+    fn as_slice(&self) -> &[T] {
+        &self.v[..self.n]
     }
 }
 
