@@ -470,9 +470,10 @@ impl FusedFilter {
     }
 
     /// Kalman update with residual `r`, model `hm` and noise `rm`; rejected (None) when the
-    /// Mahalanobis distance² exceeds `gate`, else the attitude correction applied (rad, world frame). The error state is injected into q, the bias and the
-    /// tilt error. P follows the Joseph form, which holds for the masked gain too (exact in exact
-    /// arithmetic; symmetry by mirroring; a P with a non-positive diagonal is reset).
+    /// Mahalanobis distance² exceeds `gate`, else the attitude correction applied (rad, world
+    /// frame). The error state is injected into q, the bias and the tilt error. P follows the
+    /// Joseph form, which holds for the masked gain too (exact in exact arithmetic; symmetry by
+    /// mirroring; a P with a non-positive diagonal is reset).
     fn update<const D: usize>(
         &mut self,
         q: &mut UnitQuaternion<f64>,
@@ -499,7 +500,8 @@ impl FusedFilter {
         }
         let k_opt = c * s_inv;
         // P is finite (every change to it keeps it so), hence PHᵀ is; with a finite gain so is
-        // P − K_opt(PHᵀ)ᵀ, and P needs no check of its own (its 64 checks were 6 % of the core's instructions in WASM).
+        // P − K_opt(PHᵀ)ᵀ, and P needs no check of its own (its 64 checks were 6 % of the
+        // core's instructions in WASM).
         if !all_finite(k_opt.as_slice()) {
             return None;
         }

@@ -362,8 +362,9 @@ impl StepDetector {
             if t.is_finite() && all_finite(a.as_slice()) {
                 self.attitude = *q;
                 let n = a.norm();
-                self.accel = if n > MAX_ACCEL { a * (MAX_ACCEL / n) } else { *a };
-                self.feed(t, if n > MAX_ACCEL { MAX_ACCEL } else { n });
+                let (a, n) = if n > MAX_ACCEL { (a * (MAX_ACCEL / n), MAX_ACCEL) } else { (*a, n) };
+                self.accel = a;
+                self.feed(t, n);
             }
         }
         (!self.events.is_empty()).then(|| self.events.remove(0))
