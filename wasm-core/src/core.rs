@@ -420,6 +420,7 @@ impl MotionCore {
         }
     }
 
+    #[inline(always)]
     fn bias(&self) -> Vector3<f64> {
         match &self.estimator {
             Estimator::Gyro => Vector3::zeros(),
@@ -430,13 +431,20 @@ impl MotionCore {
     }
 
     fn publish(&mut self, shown: &UnitQuaternion<f64>, bias: &Vector3<f64>, rest: bool) {
-        let q = if all_finite(shown.coords.as_slice()) { *shown } else { self.latest.q };
+        // Unit (‖q‖² within 1e-12) already, except after the provisional turn (see `provisional`);
+        // one test of ‖q‖² also catches a non-finite q (never expected), which keeps the last one.
+        let n2 = shown.norm_squared();
+        let q = if (n2 - 1.0).abs() <= 1e-12 {
+            *shown
+        } else if n2 > 0.5 && n2 < 2.0 {
+            crate::integration::normalized(shown.into_inner())
+        } else {
+            self.latest.q
+        };
         let (accel_trusted, large_bias) = match &self.estimator {
             Estimator::Fused(f) => (f.accel_trusted(), f.large_bias()),
             _ => (false, false),
         };
-        // Unit (‖q‖² within 1e-12) already, except after the provisional turn (see `provisional`).
-        let q = if (q.norm_squared() - 1.0).abs() > 1e-12 { crate::integration::normalized(q.into_inner()) } else { q };
         self.latest = Estimate {
             q,
             bias: if all_finite(bias.as_slice()) { *bias } else { Vector3::zeros() },

@@ -14,6 +14,7 @@ fn q_dot(q: &Quaternion<f64>, u: &Vector3<f64>) -> Quaternion<f64> {
 
 /// One classic RK4 step of length `h` from `q` with the rates at the start, middle and end.
 /// The result is normalised; a non-finite result leaves `q` unchanged.
+#[inline(always)]
 pub fn rk4_step(
     q: &UnitQuaternion<f64>,
     w_start: &Vector3<f64>,
@@ -147,6 +148,7 @@ impl Rk4Stepper {
     /// quaternion product does instead of an RK4 step: the rotation vector of a linearly varying
     /// rate to second order, h(ωa + ωb)/2 + h²/12 (ωa × ωb) (the coning term; within 1e-5 rad of
     /// RK4 at 60 Hz and 5 rad/s).
+    #[inline(always)]
     pub fn provisional(&self, q: &UnitQuaternion<f64>, bias: &Vector3<f64>) -> UnitQuaternion<f64> {
         match (self.start, self.mid) {
             (Some(start), Some(mid)) => {

@@ -4,7 +4,6 @@
 
 use crate::decay::Decay;
 use nalgebra::Vector3;
-use std::collections::VecDeque;
 
 /// Tuning of [`RestDetector`].
 #[derive(Clone, Copy, Debug)]
@@ -119,16 +118,21 @@ pub struct Released {
 #[derive(Clone, Debug)]
 pub struct StillDelay {
     lag_s: f64,
-    held: VecDeque<Released>,
+    /// A ring of the held samples: `len` of them from `head` on (indices wrap by a mask).
+    held: Box<[Released; Self::CAPACITY]>,
+    head: usize,
+    len: usize,
     last_motion_t: f64,
 }
 
 impl StillDelay {
-    /// Most samples held (400 Hz × 0.3 s fits); beyond, the oldest leave unconfirmed.
+    /// Most samples held (400 Hz × 0.3 s fits); beyond, the oldest leave unconfirmed. A power of
+    /// two, so that wrapping is a mask (a VecDeque's bookkeeping was ~2 % of the core's time).
     const CAPACITY: usize = 256;
+    const EMPTY: Released = Released { t: 0.0, dt: 0.0, gyro: Vector3::new(0.0, 0.0, 0.0), still: false, rest: false };
 
     pub fn new(lag_s: f64) -> Self {
-        StillDelay { lag_s, held: VecDeque::with_capacity(32), last_motion_t: f64::NEG_INFINITY }
+        StillDelay { lag_s, held: Box::new([Self::EMPTY; Self::CAPACITY]), head: 0, len: 0, last_motion_t: f64::NEG_INFINITY }
     }
 
     /// Takes the sample at `t`, `dt` after the previous, with the detector's view of it.
@@ -136,26 +140,30 @@ impl StillDelay {
         if !still_now {
             self.last_motion_t = t;
         }
-        if self.held.len() >= Self::CAPACITY {
-            self.held.pop_front();
+        if self.len == Self::CAPACITY {
+            self.head = (self.head + 1) & (Self::CAPACITY - 1);
+            self.len -= 1;
         }
-        self.held.push_back(Released { t, dt, gyro, still: still_now, rest });
+        self.held[(self.head + self.len) & (Self::CAPACITY - 1)] = Released { t, dt, gyro, still: still_now, rest };
+        self.len += 1;
     }
 
     /// The next sample at least `lag_s` older than `now`, confirmed against what came after it.
     /// `known_still` (a calibration the user holds still for) confirms it whatever happened.
     pub fn pop(&mut self, now: f64, known_still: bool) -> Option<Released> {
-        if self.held.front()?.t > now - self.lag_s {
+        let front = self.held[self.head & (Self::CAPACITY - 1)];
+        if self.len == 0 || front.t > now - self.lag_s {
             return None;
         }
-        let front = self.held.pop_front()?;
+        self.head = (self.head + 1) & (Self::CAPACITY - 1);
+        self.len -= 1;
         let quiet_since = self.last_motion_t < front.t;
         Some(Released { still: known_still || (front.still && quiet_since), rest: known_still || (front.rest && quiet_since), ..front })
     }
 
     /// Drops what is held and what was seen (after a gap, or when the clock restarts).
     pub fn clear(&mut self) {
-        self.held.clear();
+        self.len = 0;
         self.last_motion_t = f64::NEG_INFINITY;
     }
 }
