@@ -203,6 +203,30 @@ mod tests {
     }
 
     #[test]
+    fn delay_keeps_order_across_wrap_and_drops_the_oldest_when_full() {
+        // 400 Hz for 3 s: ~120 held at a time, the ring wraps several times.
+        let mut d = StillDelay::new(0.3);
+        let mut out = Vec::new();
+        for k in 0..1200 {
+            let t = k as f64 / 400.0;
+            d.push(t, 1.0 / 400.0, Vector3::new(t, 0.0, 0.0), true, true);
+            while let Some(r) = d.pop(t, false) {
+                out.push(r.t);
+            }
+        }
+        assert_eq!(out.len(), 1200 - 120);
+        assert!(out.windows(2).all(|w| w[1] > w[0]) && out[0] == 0.0);
+        // Never popped: only the newest CAPACITY stay, and come out oldest first.
+        let mut d = StillDelay::new(10.0);
+        for k in 0..300 {
+            d.push(k as f64, 1.0, Vector3::zeros(), true, true);
+        }
+        let rest: Vec<f64> = std::iter::from_fn(|| d.pop(1000.0, false).map(|r| r.t)).collect();
+        assert_eq!(rest, (44..300).map(|k| k as f64).collect::<Vec<_>>());
+        assert!(d.pop(1000.0, false).is_none());
+    }
+
+    #[test]
     fn shaking_is_not_rest() {
         let mut r = RestDetector::new(RestParams::default());
         for i in 0..300 {
