@@ -14,17 +14,17 @@ const files = existsSync(dir) ? readdirSync(dir).filter((f) => f.endsWith(".json
 
 // Mean absolute count error bounds, % (measured 60 Hz / native in the comment).
 const BOUNDS = {
-  hand: 0.75, // 0.42 / 0.59
+  hand: 0.75, // 0.40 / 0.59
   armband: 2.5, // 1.98 / 1.98 (truth flicker: see docs/STEPS.md)
-  "back pocket": 0.7, // 0.32 / 0.38
+  "back pocket": 0.7, // 0.21 / 0.32
   "front pocket": 1.3, // 1.05 / 1.05
   "neck pouch": 0.9, // 0.52 / 0.52
-  bag: 1.4, // 0.73 / 1.01
+  bag: 1.4, // 0.78 / 0.96
   "hand, arm swinging": 8.0, // 6.85 / 6.85 (truth flicker)
 };
-const OVERALL = 1.35; // 1.00 / 1.10
+const OVERALL = 1.35; // 0.99 / 1.09
 // At the browser's 60 Hz, the issue's two figures (targets 1.0 and 0.5 %) more tightly.
-const AT_60 = { overall: 1.05, hand: 0.5 }; // 1.00, 0.42
+const AT_60 = { overall: 1.0, hand: 0.5 }; // 0.987, 0.40
 const WORST_FILE = 5; // % except the flicker-heavy files (more than 10 intervals under 0.3 s); worst 2.94
 
 test("step counts on the open step recordings, 60 Hz and native", { skip: files.length === 0 && `no data set at ${dir}` }, async () => {

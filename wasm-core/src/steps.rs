@@ -11,7 +11,8 @@
 //! 4. Steps are only reported inside a walking bout: `confirm_steps` regular candidates in a row
 //!    open a bout and are all reported then (with their own times). Inside a bout a gap of about
 //!    two periods counts one missed weak step, at a weaker peak about one period after the last
-//!    step when there is one (also the step that ends a walk); a longer pause ends the bout. This
+//!    step when there is one (also the step that ends a walk; a faint one only if its waveform
+//!    repeats the same foot's step a stride earlier); a longer pause ends the bout. This
 //!    is what keeps turning, tilting and small shakes from counting.
 //! 5. A bout's steps are reported only while the signal over its last steps repeats itself from
 //!    step to step or stride to stride (`periodicity`): handling the phone at a walking pace does not.
@@ -73,6 +74,12 @@ pub struct StepParams {
     /// periodic again and dropped if the bout ends first (handling the phone is irregular,
     /// walking is not). 0 = off. Default 0.25.
     pub periodicity: f64,
+    /// A faint peak, below the weak-step thresholds (`weak_rel`, half `min_peak_m_s2`) but above
+    /// half of each, is the weak step only if the signal around it (±0.4 periods) correlates with
+    /// the signal one stride earlier, the same foot's step, by at least this: the closing step of
+    /// a walk often has a peak that small (the phone on the other leg, in a bag), a stray bump
+    /// does not repeat the step's waveform. 0 = off. Default 0.4.
+    pub weak_similarity: f64,
 }
 
 impl StepParams {
@@ -102,6 +109,7 @@ impl StepParams {
             "weak_rel" => p.weak_rel = value,
             "max_gap_s" => p.max_gap_s = value,
             "periodicity" => p.periodicity = value,
+            "weak_similarity" => p.weak_similarity = value,
             _ => return Err("unknown step parameter"),
         }
         Ok(())
@@ -129,6 +137,7 @@ impl Default for StepParams {
             weak_rel: 0.06,
             max_gap_s: 0.5,
             periodicity: 0.25,
+            weak_similarity: 0.4,
         }
     }
 }
@@ -160,6 +169,10 @@ const WEAK_WAIT: f64 = 1.8;
 const HISTORY_S: f64 = 8.0;
 /// Steps held back when a walk stops that still count: its last steps break its rhythm.
 const HELD_AT_END: usize = 2;
+/// A faint peak reaches this fraction of the weak-step thresholds (see `weak_similarity`).
+const FAINT: f64 = 0.5;
+/// Half the stretch of signal around a faint peak compared with a stride earlier, periods.
+const FAINT_HALF_WINDOW: f64 = 0.4;
 
 /// The world heading the phone faces, in degrees clockwise from world +Y (`atan2(x, y)`, [0, 360)).
 ///
@@ -261,9 +274,9 @@ pub struct StepDetector {
     /// Times of the bout's last steps, and the steps held back while the signal is not periodic.
     step_t: Recent<f64, 8>,
     held: Vec<Candidate>,
-    /// Largest weak peak about one period after the last step of the bout (see `weak_rel`), and
-    /// when it becomes the step if no full one came.
-    weak: Option<(Candidate, f64)>,
+    /// Largest weak peak about one period after the last step of the bout (see `weak_rel`), when
+    /// it becomes the step if no full one came, and whether it is faint (see `weak_similarity`).
+    weak: Option<(Candidate, f64, bool)>,
     /// The last step was a weak one (no second in a row, and its interval stays out of the period).
     after_weak: bool,
     /// Reported steps not yet handed out (a few; more right after a bout is confirmed).
@@ -300,6 +313,7 @@ impl StepDetector {
         fix(&mut p.handling_deg, 0.0, 180.0, d.handling_deg);
         fix(&mut p.weak_rel, 0.0, 1.0, d.weak_rel);
         fix(&mut p.periodicity, 0.0, 1.0, d.periodicity);
+        fix(&mut p.weak_similarity, 0.0, 1.0, d.weak_similarity);
         p.confirm_steps = p.confirm_steps.clamp(1, 64);
         let h = 1.0 / p.grid_hz;
         StepDetector {
@@ -451,10 +465,14 @@ impl StepDetector {
         if self.in_bout {
             // No full step within WEAK_WAIT periods: the weak peak was the step (a soft one, or the
             // walk's closing step). Not twice in a row: a run of weak peaks is not walking.
-            if let Some((w, due)) = self.weak.filter(|&(_, due)| t > due) {
+            if let Some((w, due, faint)) = self.weak.filter(|&(_, due, _)| t > due) {
                 if self.candidate.is_none_or(|c| c.t > due) {
-                    self.emit(w);
-                    self.after_weak = true;
+                    if faint && !self.repeats_the_stride(&w) {
+                        self.weak = None;
+                    } else {
+                        self.emit(w);
+                        self.after_weak = true;
+                    }
                 }
             }
             if t - self.last_step_t > self.params.max_interval_s && self.candidate.is_none() {
@@ -473,16 +491,18 @@ impl StepDetector {
         let threshold = p.min_peak_m_s2.max(p.rel_peak * typical);
         if y < threshold || swing < p.min_swing_m_s2 {
             // Cheap tests first: this runs at every small peak (tremor), walking or not.
-            if self.in_bout
-                && !self.after_weak
-                && p.weak_rel > 0.0
-                && y >= (0.5 * p.min_peak_m_s2).max(p.weak_rel * typical)
-                && self.weak.is_none_or(|(c, _)| y > c.peak)
-            {
+            if !(self.in_bout && !self.after_weak && p.weak_rel > 0.0) {
+                return;
+            }
+            // A faint peak (below the weak thresholds, above FAINT of them) must also repeat the
+            // stride when it is due (see `weak_similarity`).
+            let weak_min = (0.5 * p.min_peak_m_s2).max(p.weak_rel * typical);
+            let least = if p.weak_similarity > 0.0 { FAINT * weak_min } else { weak_min };
+            if y >= least && self.weak.is_none_or(|(c, _, _)| y > c.peak) {
                 let period = self.period();
                 if (0.6..=1.4).contains(&((t - self.last_step_t) / period)) {
                     let c = Candidate { t, peak: y, heading: heading_of_travel(&self.attitude), down: self.gravity.normalize() };
-                    self.weak = Some((c, self.last_step_t + WEAK_WAIT * period));
+                    self.weak = Some((c, self.last_step_t + WEAK_WAIT * period, y < weak_min));
                 }
             }
             return;
@@ -593,14 +613,29 @@ impl StepDetector {
         let (t0, t1) = (t[0], t[n - 1]);
         let step = (t1 - t0) / (n - 1) as f64;
         let stride = t[2..].iter().zip(t).map(|(b, a)| b - a).sum::<f64>() / (n - 2) as f64;
-        self.history.correlation(t0, t1, step, self.h).max(self.history.correlation(t0, t1, stride, self.h))
+        // A window shorter than the lag says nothing about periodicity: no evidence either way.
+        let c = |lag: f64| self.history.correlation(t0, t1, lag, lag, self.h).unwrap_or(1.0);
+        c(step).max(c(stride))
+    }
+
+    /// The signal around the faint peak `w` (inside a bout, ≥ 1 step after its last step) repeats
+    /// the one a stride earlier (the same foot's step) by at least `weak_similarity`.
+    fn repeats_the_stride(&self, w: &Candidate) -> bool {
+        let period = self.period();
+        let n = self.step_t.len();
+        let stride = if n >= 2 { w.t - self.step_t.as_slice()[n - 2] } else { 2.0 * period };
+        let half = FAINT_HALF_WINDOW * period;
+        // Too little signal kept (not inside a confirmed bout): no step.
+        self.history.correlation(w.t - half, w.t + half, stride, half, self.h).is_some_and(|c| c >= self.params.weak_similarity)
     }
 
     /// The walk stopped (or the phone is being handled): ends the bout, with the weak peak as its
     /// closing step when `stopped` (a slow walk times out before `WEAK_WAIT` periods).
     fn end_bout(&mut self, stopped: bool) {
-        if let Some((c, _)) = self.weak.take().filter(|_| stopped) {
-            self.emit(c);
+        if let Some((c, _, faint)) = self.weak.take().filter(|_| stopped) {
+            if !faint || self.repeats_the_stride(&c) {
+                self.emit(c);
+            }
         }
         if stopped && self.held.len() <= HELD_AT_END {
             for c in std::mem::take(&mut self.held) {
@@ -675,15 +710,16 @@ impl History {
         self.y[(self.next + len - 1 - k % len) % len]
     }
 
-    /// Normalized correlation of the signal over [t0, t1] (the part still kept) with the signal
-    /// `lag` s earlier; 1 when less than a lag of it is kept (no evidence either way), 0 when flat.
-    fn correlation(&self, t0: f64, t1: f64, lag: f64, h: f64) -> f64 {
+    /// Normalized correlation of the signal over [t0, t1] (the part still kept, grid step `h`)
+    /// with the signal `lag` s earlier; `None` when less than `min_span` s of it is kept (or no
+    /// lag), 0 when flat.
+    fn correlation(&self, t0: f64, t1: f64, lag: f64, min_span: f64, h: f64) -> Option<f64> {
         let k = |t: f64| ((self.t_last - t) / h).round();
         let shift = (lag / h).round();
         let last = k(t1).max(0.0);
         let first = k(t0).min(self.filled as f64 - shift - 1.0);
-        if !(shift >= 1.0 && first >= last + shift) {
-            return 1.0;
+        if !(shift >= 1.0 && first >= last + (min_span / h).round().max(1.0)) {
+            return None;
         }
         let (first, last, shift) = (first as usize, last as usize, shift as usize);
         let (mut sx, mut sy, mut sxx, mut syy, mut sxy) = (0.0, 0.0, 0.0, 0.0, 0.0);
@@ -697,7 +733,7 @@ impl History {
         }
         let n = (first - last + 1) as f64;
         let (vx, vy) = (sxx - sx * sx / n, syy - sy * sy / n);
-        if vx * vy > 1e-12 { (sxy - sx * sy / n) / (vx * vy).sqrt() } else { 0.0 }
+        Some(if vx * vy > 1e-12 { (sxy - sx * sy / n) / (vx * vy).sqrt() } else { 0.0 })
     }
 }
 
@@ -949,6 +985,53 @@ mod tests {
         assert_eq!(count(0.0, 0.15), 20);
         assert_eq!(count(0.06, 0.15), 21);
         assert_eq!(count(0.06, 0.6), 21);
+    }
+
+    #[test]
+    fn a_faint_closing_step_counts_only_when_it_repeats_the_stride() {
+        // 20 steps; the 20th at `last` times the impact (a walk that slows down), then `after`,
+        // then a still phone with small noise.
+        enum After {
+            Nothing,
+            /// The walk's step once more, this much as strong: a faint closing step.
+            Step(f64),
+            /// A slow bump at the time of the next step, no walking waveform: not a step.
+            Bump(f64),
+        }
+        let count = |last: f64, after: After, weak_similarity: f64| {
+            let mut d = StepDetector::new(StepParams { weak_similarity, ..StepParams::default() });
+            let mut rng = Lcg(3);
+            let step_hz = 1.8;
+            for k in 0..(20 * 60) {
+                let t = k as f64 / 60.0;
+                // Step n spans the phases n - 0.116 .. n + 0.884, where the signal is zero.
+                let n = ((t - 2.0) * step_hz + 0.116).floor();
+                let scale = match (n as i64, &after) {
+                    (..=18, _) => 1.0,
+                    (19, _) => last,
+                    (20, After::Step(k)) => *k,
+                    _ => 0.0,
+                };
+                let bump = match after {
+                    After::Bump(h) => h * (-((t - 2.0 - 20.15 / step_hz) / 0.12).powi(2)).exp(),
+                    _ => 0.0,
+                };
+                let up = 9.81 + scale * walk_accel(t, 2.0, 1e9, step_hz) + bump + 0.05 * rng.next();
+                d.update(t, Some(&quantize(Vector3::new(0.0, up, 0.0))), &UnitQuaternion::identity());
+                while d.next_event().is_some() {}
+            }
+            d.count()
+        };
+        // A walk that stops dead: the filters ring a little one period later, a faint peak that
+        // does not repeat the stride. Without the similarity test (≈ 0) it would be a step.
+        assert_eq!(count(1.0, After::Nothing, 0.4), 20);
+        assert_eq!(count(1.0, After::Nothing, 0.01), 21);
+        // A walk that slows down and sets the trailing foot down softly: a faint closing step with
+        // the walk's waveform counts; without the faint peaks (0 = off) it is missed.
+        assert_eq!(count(0.4, After::Step(0.04), 0.4), 21);
+        assert_eq!(count(0.4, After::Step(0.04), 0.0), 20);
+        // As faint a bump of another shape is no step.
+        assert_eq!(count(0.6, After::Bump(0.12), 0.4), 20);
     }
 
     #[test]
