@@ -384,8 +384,8 @@ impl MotionCore {
         }
         if let Estimator::Fused(f) = &mut self.estimator {
             // The attitude moves every RK4 step; the filter runs every `filter_interval_s` on the
-            // steps since (every 2 steps at 60 Hz; every 3 would save ~10 % of the time but costs
-            // accuracy on real recordings: Swinging 16° → 24° of drift).
+            // steps since (every 3 at 60 Hz; every 4 costs accuracy on real recordings:
+            // FrontPocket 3.4° → 4.9° of drift).
             self.filter_h += adv.h;
             self.filter_rate_sq = self.filter_rate_sq.max((g - bias).norm_squared());
             if self.filter_h < self.params.filter_interval_s && !adv.gap {

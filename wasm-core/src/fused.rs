@@ -44,9 +44,12 @@ pub struct FusedParams {
     pub bias_max: f64,
     /// Time constant of the world-frame accelerometer low-pass, s.
     pub accel_tau_s: f64,
-    /// White tilt measurement noise in motion and at rest, rad.
+    /// White tilt measurement noise in motion and at rest, rad, for updates `tilt_noise_interval_s`
+    /// apart; at other intervals h the variance is scaled by that interval / h, so that the tilt
+    /// information per second does not depend on how often the filter runs.
     pub tilt_noise: f64,
     pub tilt_noise_rest: f64,
+    pub tilt_noise_interval_s: f64,
     /// Extra white tilt noise per unit of disturbance (| |a| − g₀ | / g, g₀ = |a| as this
     /// accelerometer reads it at rest), rad.
     pub tilt_disturbance_gain: f64,
@@ -108,6 +111,7 @@ impl Default for FusedParams {
             accel_tau_s: 0.15,
             tilt_noise: 0.01,
             tilt_noise_rest: 0.02,
+            tilt_noise_interval_s: 1.0 / 15.0,
             tilt_disturbance_gain: 3.0,
             disturbance_tau_s: 0.5,
             gravity_tau_s: 2.0,
@@ -313,7 +317,7 @@ impl FusedFilter {
         hm[(1, 7)] = 1.0;
         let p = &self.params;
         let base = if rest { p.tilt_noise_rest } else { p.tilt_noise };
-        let var = base * base + (p.tilt_disturbance_gain * self.disturbance * (1.0 / G)).powi(2);
+        let var = (base * base + (p.tilt_disturbance_gain * self.disturbance * (1.0 / G)).powi(2)) * (p.tilt_noise_interval_s / h.max(1e-3));
         let rm = SMatrix::<f64, 2, 2>::identity() * var;
         // Tilt never corrects the heading through correlations, and teaches the bias only once the
         // bias is known to be large (see `watch_corrections`): measured on real phones, either one
