@@ -44,12 +44,13 @@ pub struct FusedParams {
     pub bias_max: f64,
     /// Time constant of the world-frame accelerometer low-pass, s.
     pub accel_tau_s: f64,
-    /// White tilt measurement noise in motion and at rest, rad, for updates `tilt_noise_interval_s`
-    /// apart; at other intervals h the variance is scaled by that interval / h, so that the tilt
-    /// information per second does not depend on how often the filter runs.
+    /// White tilt measurement noise in motion and at rest, rad (per update, see `noise_interval_s`).
     pub tilt_noise: f64,
     pub tilt_noise_rest: f64,
-    pub tilt_noise_interval_s: f64,
+    /// The tilt and rest-bias noise figures hold for updates this far apart, s; at other intervals
+    /// h their variance is scaled by this / h, so that the information per second does not depend
+    /// on how often the filter runs.
+    pub noise_interval_s: f64,
     /// Extra white tilt noise per unit of disturbance (| |a| − g₀ | / g, g₀ = |a| as this
     /// accelerometer reads it at rest), rad.
     pub tilt_disturbance_gain: f64,
@@ -111,7 +112,7 @@ impl Default for FusedParams {
             accel_tau_s: 0.15,
             tilt_noise: 0.01,
             tilt_noise_rest: 0.02,
-            tilt_noise_interval_s: 1.0 / 15.0,
+            noise_interval_s: 1.0 / 15.0,
             tilt_disturbance_gain: 3.0,
             disturbance_tau_s: 0.5,
             gravity_tau_s: 2.0,
@@ -317,7 +318,7 @@ impl FusedFilter {
         hm[(1, 7)] = 1.0;
         let p = &self.params;
         let base = if rest { p.tilt_noise_rest } else { p.tilt_noise };
-        let var = (base * base + (p.tilt_disturbance_gain * self.disturbance * (1.0 / G)).powi(2)) * (p.tilt_noise_interval_s / h.max(1e-3));
+        let var = (base * base + (p.tilt_disturbance_gain * self.disturbance * (1.0 / G)).powi(2)) * self.per_update(h);
         let rm = SMatrix::<f64, 2, 2>::identity() * var;
         // Tilt never corrects the heading through correlations, and teaches the bias only once the
         // bias is known to be large (see `watch_corrections`): measured on real phones, either one
@@ -332,6 +333,11 @@ impl FusedFilter {
         } else {
             self.reject_tilt(q, h);
         }
+    }
+
+    /// The factor on a measurement variance for an update `h` s after the last (see `noise_interval_s`).
+    fn per_update(&self, h: f64) -> f64 {
+        self.params.noise_interval_s / h.max(1e-3)
     }
 
     /// A bias of several deg/s shows as a steady tilt correction of that rate; the accelerometer's
@@ -400,7 +406,7 @@ impl FusedFilter {
         let r = gyro_mean - self.bias;
         let mut hm = SMatrix::<f64, 3, N>::zeros();
         hm.fixed_view_mut::<3, 3>(0, 3).fill_with_identity();
-        let rm = SMatrix::<f64, 3, 3>::identity() * self.params.rest_bias_noise.powi(2);
+        let rm = SMatrix::<f64, 3, 3>::identity() * (self.params.rest_bias_noise.powi(2) * self.per_update(h));
         let plausible = known_still || gyro_mean.norm() <= self.params.rest_plausible_bias;
         if plausible && r.norm() > 3.0 * self.params.bias_init {
             self.enter_large_bias();
