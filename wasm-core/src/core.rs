@@ -420,6 +420,7 @@ impl MotionCore {
         }
     }
 
+    // Inlined into its two callers: as a call (a vector returned through memory) ~2 % in WebAssembly.
     #[inline(always)]
     fn bias(&self) -> Vector3<f64> {
         match &self.estimator {

@@ -56,8 +56,8 @@ pub struct Params {
     pub static_window_s: f64,
     /// Accelerometer sign: 0 = decide from the data (default), +1 or −1 = fixed.
     pub accel_sign: f64,
-    /// `fused` runs its Kalman filter on the RK4 steps of at least this long, s (the attitude moves
-    /// on every step): every 3 steps at 60 Hz (0.1 s), 3 at 50 Hz, 5 at 100 Hz. Default 0.09.
+    /// `fused` runs its Kalman filter once the RK4 steps since its last run span at least this, s
+    /// (the attitude moves on every step): every 3 steps at 60 Hz and 50 Hz, 5 at 100 Hz. Default 0.09.
     pub filter_interval_s: f64,
     /// Gyro samples reach the bias estimators this late, and count as still only if the phone
     /// stayed still that long after them, s. Default 0.3.
