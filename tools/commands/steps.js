@@ -8,12 +8,20 @@ import { readLogFile } from "../logfile.js";
 import { writeMotionRow, ROW } from "../../web/src/frames.js";
 import { UsageError } from "../cli-options.js";
 
-export const usage = "steps <log>... [--rate 60|native|both] [--param name=value]... [--json]";
+export const usage = "steps <log>... [--rate 60|native|both] [--param name=value]... [--offsets N] [--json]";
+
+/** Step between input offsets for --offsets, s: five of them cover the 50 Hz grid's 20 ms. */
+export const OFFSET_STEP_S = 0.004;
 
 export async function run(args) {
   const { values, positionals } = parseArgs({
     args,
-    options: { rate: { type: "string", default: "both" }, param: { type: "string", multiple: true, default: [] }, json: { type: "boolean", default: false } },
+    options: {
+      rate: { type: "string", default: "both" },
+      param: { type: "string", multiple: true, default: [] },
+      offsets: { type: "string", default: "1" },
+      json: { type: "boolean", default: false },
+    },
     allowPositionals: true,
   });
   if (positionals.length === 0) throw new UsageError("steps takes one or more logs");
@@ -25,6 +33,9 @@ export async function run(args) {
     if (!m || !Number.isFinite(Number(m[2]))) throw new UsageError(`--param takes name=number (got ${p})`);
     params[m[1]] = Number(m[2]);
   }
+  const n = Number(values.offsets);
+  if (!Number.isInteger(n) || n < 1 || n > 50) throw new UsageError(`--offsets takes a whole number 1-50 (got ${values.offsets})`);
+  const offsets = Array.from({ length: n }, (_, k) => k * OFFSET_STEP_S);
   const probe = new MotionCore("gyro");
   try {
     for (const [k, v] of Object.entries(params)) probe.setStepParam(k, v);
@@ -34,7 +45,7 @@ export async function run(args) {
     probe.free();
   }
   const rows = [];
-  for (const file of positionals) rows.push(await countSteps(file, { rates, params }));
+  for (const file of positionals) rows.push(await countSteps(file, { rates, params, offsets }));
   if (values.json) console.log(JSON.stringify(rows));
   else printReport(rows, rates, console.log);
   return rows;
@@ -57,6 +68,15 @@ export async function readStepLog(file) {
     else if (ev.type === "step_count") trueCount = ev.count;
   }
   return { header, t: Float64Array.from(t), a: Float64Array.from(a), truth, trueCount: trueCount ?? (truth.length || null) };
+}
+
+/** The log without its samples in the first `offset_s` seconds: the 50 Hz grid and the 60 Hz ticks
+ * then fall elsewhere in the signal (a score that holds should not depend on where). */
+export function dropStart(log, offset_s) {
+  if (!(offset_s > 0) || log.t.length === 0) return log;
+  let i = 0;
+  while (i < log.t.length && log.t[i] < log.t[0] + offset_s) i++;
+  return { ...log, t: log.t.subarray(i), a: log.a.subarray(3 * i) };
 }
 
 /** Core input rows at `hz` (the latest sample at each tick, stamped with the tick), or native when 0. */
@@ -100,11 +120,11 @@ export function detectSteps(rows, params = {}) {
 
 /**
  * Per-file result: {file, position, subject, truth, flicker, gaps, byRate: {60|native: {detected, errorPct,
- * outside}}}. `flicker` (true-step intervals under 0.3 s) and `gaps` (intervals of 1.7-2.5 times the
+ * outside}}, byOffset: [{offset, 60|native: {detected, errorPct}}] (one per `offsets`, the first 0)}. `flicker` (true-step intervals under 0.3 s) and `gaps` (intervals of 1.7-2.5 times the
  * median, i.e. a step the foot switches missed) describe the truth's own noise; they are reported,
  * never used to score.
  */
-export async function countSteps(file, { rates = [60, 0], params = {} } = {}) {
+export async function countSteps(file, { rates = [60, 0], params = {}, offsets = [0] } = {}) {
   const log = await readStepLog(file);
   const truth = log.trueCount;
   const first = log.truth[0] ?? -Infinity;
@@ -119,6 +139,14 @@ export async function countSteps(file, { rates = [60, 0], params = {} } = {}) {
       outside: log.truth.length ? steps.filter((s) => s < first - 1 || s > last + 1).length : null,
     };
   }
+  const byOffset = offsets.map((offset) => {
+    const o = { offset };
+    for (const hz of rates) {
+      const detected = offset === 0 ? byRate[hz || "native"].detected : detectSteps(motionRows(dropStart(log, offset), hz), params).length;
+      o[hz || "native"] = { detected, errorPct: truth ? ((detected - truth) / truth) * 100 : null };
+    }
+    return o;
+  });
   const iv = log.truth.slice(1).map((s, i) => s - log.truth[i]);
   return {
     file,
@@ -130,6 +158,7 @@ export async function countSteps(file, { rates = [60, 0], params = {} } = {}) {
     gaps: iv.filter((d) => d >= 1.7 * medianOf(iv) && d <= 2.5 * medianOf(iv)).length,
     attribution: log.header?.attribution ? `${log.header.attribution} Licence: ${log.header.license ?? "see the data set"}.` : null,
     byRate,
+    byOffset,
   };
 }
 
@@ -169,6 +198,28 @@ export function summarize(rows, rates = [60, 0]) {
   return out;
 }
 
+/** Per offset and rate, the mean absolute count error overall and in the hand (%), and their means
+ * over the offsets: {offsets: [{offset, 60|native: {overall, hand}}], mean: {60|native: {overall, hand}}}. */
+export function summarizeOffsets(rows, rates = [60, 0]) {
+  const scored = rows.filter((r) => r.truth);
+  const hand = (r) => r.position === "hand";
+  const perOffset = (scored[0]?.byOffset ?? []).map((_, i) => {
+    const o = { offset: scored[0].byOffset[i].offset };
+    for (const hz of rates) {
+      const k = hz || "native";
+      const err = (rs) => mean(rs.map((r) => Math.abs(r.byOffset[i][k].errorPct)));
+      o[k] = { overall: err(scored), hand: err(scored.filter(hand)) };
+    }
+    return o;
+  });
+  const m = {};
+  for (const hz of rates) {
+    const k = hz || "native";
+    m[k] = { overall: mean(perOffset.map((o) => o[k].overall)), hand: mean(perOffset.map((o) => o[k].hand)) };
+  }
+  return { offsets: perOffset, mean: m };
+}
+
 export function printReport(rows, rates, print = console.log) {
   const keys = rates.map((hz) => hz || "native");
   const f = (x, d = 2) => (Number.isFinite(x) ? x.toFixed(d) : "-");
@@ -191,6 +242,12 @@ export function printReport(rows, rates, print = console.log) {
   print(`  steps outside the true walking span, per file: ${keys.map((k) => `${k}: ${f(s[k].outsidePerFile, 1)}`).join(", ")}`);
   print("  truth noise: flicker = true-step intervals under 0.3 s (a step counted twice), gaps = intervals of 1.7-2.5 median");
   print("  (a step the foot switches missed); shown for judging the errors, not used in them");
+  if ((rows[0]?.byOffset?.length ?? 0) > 1) {
+    const o = summarizeOffsets(rows, rates);
+    print("\nthe same, the input started later by each offset (where the grid and the 60 Hz ticks fall), overall / hand");
+    for (const x of o.offsets) print(`  ${`${(x.offset * 1000).toFixed(0)} ms`.padEnd(20)} ${keys.map((k) => `${k}: ${f(x[k].overall)} / ${f(x[k].hand)}`.padEnd(24)).join(" ")}`);
+    print(`  ${"mean".padEnd(20)} ${keys.map((k) => `${k}: ${f(o.mean[k].overall)} / ${f(o.mean[k].hand)}`.padEnd(24)).join(" ")}`);
+  }
   const attributions = [...new Set(rows.map((r) => r.attribution).filter(Boolean))];
   if (attributions.length) print(`\nData: ${attributions.join("\n      ")}\n      (converted to DeviceMotion logs: see each file's header, "changes")`);
 }
