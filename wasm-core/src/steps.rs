@@ -42,6 +42,12 @@ pub struct StepParams {
     pub min_interval_s: f64,
     /// Inside a bout, least time between two steps as a fraction of the current period. Default 0.6.
     pub rel_interval: f64,
+    /// Inside a bout, the spacing is also at most this fraction of the shortest of the last 4
+    /// intervals: in an asymmetric gait (short and long intervals alternating, in a pocket or a
+    /// bag) the period lies between the two and `rel_interval` of it can reach the short one,
+    /// which then merges into the next step and locks the bout at half its cadence. 0 = off.
+    /// Default 0.85.
+    pub short_ratio: f64,
     /// Longest time between two steps of one bout, s. Default 1.5.
     pub max_interval_s: f64,
     /// Regular candidates needed to open a bout. Default 4.
@@ -99,6 +105,7 @@ impl StepParams {
             "rel_peak" => p.rel_peak = value,
             "min_interval_s" => p.min_interval_s = value,
             "rel_interval" => p.rel_interval = value,
+            "short_ratio" => p.short_ratio = value,
             "max_interval_s" => p.max_interval_s = value,
             "confirm_steps" => p.confirm_steps = value.max(1.0) as usize,
             "confirm_ratio" => p.confirm_ratio = value,
@@ -127,6 +134,7 @@ impl Default for StepParams {
             rel_peak: 0.3,
             min_interval_s: 0.25,
             rel_interval: 0.6,
+            short_ratio: 0.85,
             max_interval_s: 1.5,
             confirm_steps: 4,
             confirm_ratio: 1.7,
@@ -304,6 +312,7 @@ impl StepDetector {
         fix(&mut p.rel_peak, 0.0, 1.0, d.rel_peak);
         fix(&mut p.min_interval_s, 0.05, 5.0, d.min_interval_s);
         fix(&mut p.rel_interval, 0.0, 1.0, d.rel_interval);
+        fix(&mut p.short_ratio, 0.0, 10.0, d.short_ratio);
         fix(&mut p.max_interval_s, p.min_interval_s, 10.0, d.max_interval_s);
         fix(&mut p.confirm_ratio, 1.0, 100.0, d.confirm_ratio);
         fix(&mut p.stride_ratio, 1.0, 100.0, d.stride_ratio);
@@ -527,7 +536,11 @@ impl StepDetector {
     fn spacing(&self) -> f64 {
         let p = &self.params;
         if self.in_bout {
-            p.min_interval_s.max(p.rel_interval * self.period())
+            // Below the walk's own short interval (see `short_ratio`): a merged pair is an interval
+            // of about one stride, which would pull the period up and merge every pair after it.
+            let shortest = self.intervals.iter().cloned().fold(f64::INFINITY, f64::min);
+            let bound = if p.short_ratio > 0.0 { p.short_ratio * shortest } else { f64::INFINITY };
+            p.min_interval_s.max((p.rel_interval * self.period()).min(bound))
         } else {
             p.min_interval_s
         }
@@ -959,6 +972,47 @@ mod tests {
             }
         }
         assert!(n <= 48, "without fill and weak peaks the weak steps are missed: {n}");
+    }
+
+    #[test]
+    fn an_asymmetric_gait_does_not_lock_at_half_its_cadence() {
+        // A phone in one front pocket: the step of the leg carrying it comes sooner after the other
+        // leg's (short and long intervals alternating, the stride 1.2 s) and peaks higher. The
+        // asymmetry grows from 0.55/0.65 s (a bout can open) to 0.39/0.81 s; then one short
+        // interval is 0.55 s (a hesitant step). That lifts the period (the median of the last 4
+        // intervals) to 0.68 s, so 0.6 of it (0.41 s) is above the next short interval: that pair
+        // merges, the merged interval (one stride, 1.76 periods: not a missed step) lifts the
+        // period further, and every pair after it merges.
+        let steps = {
+            let (mut t, mut v) = (2.0, Vec::new());
+            for k in 0..60 {
+                v.push(t);
+                let short = 0.6 - (0.05 + 0.02 * (k / 2) as f64).min(0.21);
+                t += match k {
+                    31 => 0.55,
+                    _ if k % 2 == 1 => short,
+                    _ => 1.2 - short,
+                };
+            }
+            v
+        };
+        let count = |short_ratio: f64| {
+            let mut d = StepDetector::new(StepParams { short_ratio, ..StepParams::default() });
+            let mut rng = Lcg(5);
+            for k in 0..(42 * 60) {
+                let t = k as f64 / 60.0;
+                let a: f64 = steps.iter().enumerate().map(|(i, &ts)| {
+                    let h = if i % 2 == 0 { 4.0 } else { 3.0 };
+                    h * (-((t - ts) / 0.06).powi(2)).exp() - 0.8 * (-((t - ts - 0.2) / 0.08).powi(2)).exp()
+                }).sum();
+                d.update(t, Some(&quantize(Vector3::new(0.1 * rng.next(), 9.81 + a + 0.05 * rng.next(), 0.0))), &UnitQuaternion::identity());
+                while d.next_event().is_some() {}
+            }
+            d.count()
+        };
+        // Bounded by the shortest recent interval (0.85 × 0.39 s), the spacing keeps every step.
+        assert_eq!(count(0.85), 60);
+        assert!(count(0.0) <= 50, "without the bound the bout locks: {}", count(0.0));
     }
 
     #[test]
