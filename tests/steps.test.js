@@ -19,10 +19,10 @@ const BOUNDS = {
   "back pocket": 0.7, // 0.21 / 0.32
   "front pocket": 1.3, // 1.05 / 1.05
   "neck pouch": 0.9, // 0.52 / 0.52
-  bag: 1.4, // 0.78 / 0.96
+  bag: 1.4, // 0.78 / 0.78
   "hand, arm swinging": 8.0, // 6.85 / 6.85 (truth flicker)
 };
-const OVERALL = 1.35; // 0.99 / 1.09
+const OVERALL = 1.35; // 0.99 / 1.06
 // At the browser's 60 Hz, the two figures (targets 1.0 and 0.5 %) more tightly.
 const AT_60 = { overall: 1.0, hand: 0.5 }; // 0.987, 0.40
 const WORST_FILE = 5; // % except the flicker-heavy files (more than 10 intervals under 0.3 s); worst 2.94

@@ -6,7 +6,8 @@
 //!    timestamps looks the same to the filters (the box is also the anti-alias filter).
 //! 2. A Butterworth low-pass minus a slow baseline leaves the step oscillation.
 //! 3. Peaks above an adaptive threshold, with a large enough swing from the preceding valley and
-//!    spaced by at least a fraction of the current step period, are step candidates. A candidate
+//!    spaced by at least a fraction of the current step period (but less than the walk's shortest
+//!    recent interval: asymmetric gaits), are step candidates. A candidate
 //!    becomes final once no larger peak follows within that spacing.
 //! 4. Steps are only reported inside a walking bout: `confirm_steps` regular candidates in a row
 //!    open a bout and are all reported then (with their own times). Inside a bout a gap of about
