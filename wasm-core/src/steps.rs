@@ -237,6 +237,15 @@ impl Biquad {
     }
 }
 
+/// A weak peak (see `weak_rel`): the step if no full one comes by `due`; `faint` ones (below the
+/// weak thresholds, see `weak_similarity`) only if they repeat the stride.
+#[derive(Clone, Copy, Debug)]
+struct WeakPeak {
+    peak: Candidate,
+    due: f64,
+    faint: bool,
+}
+
 #[derive(Clone, Copy, Debug)]
 struct Candidate {
     t: f64,
@@ -283,9 +292,8 @@ pub struct StepDetector {
     /// Times of the bout's last steps, and the steps held back while the signal is not periodic.
     step_t: Recent<f64, 8>,
     held: Vec<Candidate>,
-    /// Largest weak peak about one period after the last step of the bout (see `weak_rel`), when
-    /// it becomes the step if no full one came, and whether it is faint (see `weak_similarity`).
-    weak: Option<(Candidate, f64, bool)>,
+    /// Largest weak peak about one period after the last step of the bout (see `weak_rel`).
+    weak: Option<WeakPeak>,
     /// The last step was a weak one (no second in a row, and its interval stays out of the period).
     after_weak: bool,
     /// Reported steps not yet handed out (a few; more right after a bout is confirmed).
@@ -475,13 +483,13 @@ impl StepDetector {
         if self.in_bout {
             // No full step within WEAK_WAIT periods: the weak peak was the step (a soft one, or the
             // walk's closing step). Not twice in a row: a run of weak peaks is not walking.
-            if let Some((w, due, faint)) = self.weak.filter(|&(_, due, _)| t > due) {
-                if self.candidate.is_none_or(|c| c.t > due) {
-                    if faint && !self.repeats_the_stride(&w) {
-                        self.weak = None;
-                    } else {
-                        self.emit(w);
+            if let Some(w) = self.weak.filter(|w| t > w.due) {
+                if self.candidate.is_none_or(|c| c.t > w.due) {
+                    if self.is_a_step(&w) {
+                        self.emit(w.peak);
                         self.after_weak = true;
+                    } else {
+                        self.weak = None;
                     }
                 }
             }
@@ -508,11 +516,11 @@ impl StepDetector {
             // stride when it is due (see `weak_similarity`).
             let weak_min = (0.5 * p.min_peak_m_s2).max(p.weak_rel * typical);
             let least = if p.weak_similarity > 0.0 { FAINT * weak_min } else { weak_min };
-            if y >= least && self.weak.is_none_or(|(c, _, _)| y > c.peak) {
+            if y >= least && self.weak.is_none_or(|w| y > w.peak.peak) {
                 let period = self.period();
                 if (0.6..=1.4).contains(&((t - self.last_step_t) / period)) {
                     let c = Candidate { t, peak: y, heading: heading_of_travel(&self.attitude), down: self.gravity.normalize() };
-                    self.weak = Some((c, self.last_step_t + WEAK_WAIT * period, y < weak_min));
+                    self.weak = Some(WeakPeak { peak: c, due: self.last_step_t + WEAK_WAIT * period, faint: y < weak_min });
                 }
             }
             return;
@@ -632,6 +640,11 @@ impl StepDetector {
         c(step).max(c(stride))
     }
 
+    /// A weak peak is a step unless it is faint and does not repeat the stride.
+    fn is_a_step(&self, w: &WeakPeak) -> bool {
+        !w.faint || self.repeats_the_stride(&w.peak)
+    }
+
     /// The signal around the faint peak `w` (inside a bout, ≥ 1 step after its last step) repeats
     /// the one a stride earlier (the same foot's step) by at least `weak_similarity`.
     fn repeats_the_stride(&self, w: &Candidate) -> bool {
@@ -646,9 +659,9 @@ impl StepDetector {
     /// The walk stopped (or the phone is being handled): ends the bout, with the weak peak as its
     /// closing step when `stopped` (a slow walk times out before `WEAK_WAIT` periods).
     fn end_bout(&mut self, stopped: bool) {
-        if let Some((c, _, faint)) = self.weak.take().filter(|_| stopped) {
-            if !faint || self.repeats_the_stride(&c) {
-                self.emit(c);
+        if let Some(w) = self.weak.take().filter(|_| stopped) {
+            if self.is_a_step(&w) {
+                self.emit(w.peak);
             }
         }
         if stopped && self.held.len() <= HELD_AT_END {
