@@ -120,7 +120,8 @@ export function detectSteps(rows, params = {}) {
 
 /**
  * Per-file result: {file, position, subject, truth, flicker, gaps, byRate: {60|native: {detected, errorPct,
- * outside}}, byOffset: [{offset, 60|native: {detected, errorPct}}] (one per `offsets`, the first 0)}. `flicker` (true-step intervals under 0.3 s) and `gaps` (intervals of 1.7-2.5 times the
+ * outside}}, byOffset: [{offset, 60|native: {detected, errorPct}}] (one per `offsets`, the first 0)}.
+ * `flicker` (true-step intervals under 0.3 s) and `gaps` (intervals of 1.7-2.5 times the
  * median, i.e. a step the foot switches missed) describe the truth's own noise; they are reported,
  * never used to score.
  */
@@ -129,12 +130,13 @@ export async function countSteps(file, { rates = [60, 0], params = {}, offsets =
   const truth = log.trueCount;
   const first = log.truth[0] ?? -Infinity;
   const last = log.truth.at(-1) ?? Infinity;
+  const errorPct = (detected) => (truth ? ((detected - truth) / truth) * 100 : null);
   const byRate = {};
   for (const hz of rates) {
     const steps = detectSteps(motionRows(log, hz), params);
     byRate[hz || "native"] = {
       detected: steps.length,
-      errorPct: truth ? ((steps.length - truth) / truth) * 100 : null,
+      errorPct: errorPct(steps.length),
       // Steps more than 1 s before the first or after the last true step: standing, handling the phone.
       outside: log.truth.length ? steps.filter((s) => s < first - 1 || s > last + 1).length : null,
     };
@@ -142,8 +144,9 @@ export async function countSteps(file, { rates = [60, 0], params = {}, offsets =
   const byOffset = offsets.map((offset) => {
     const o = { offset };
     for (const hz of rates) {
-      const detected = offset === 0 ? byRate[hz || "native"].detected : detectSteps(motionRows(dropStart(log, offset), hz), params).length;
-      o[hz || "native"] = { detected, errorPct: truth ? ((detected - truth) / truth) * 100 : null };
+      const key = hz || "native";
+      const detected = offset === 0 ? byRate[key].detected : detectSteps(motionRows(dropStart(log, offset), hz), params).length;
+      o[key] = { detected, errorPct: errorPct(detected) };
     }
     return o;
   });
