@@ -64,7 +64,9 @@ impl RestDetector {
         let k = self.decay.gain(dt);
         if let Some(g) = gyro {
             let lp = low_pass_k(&mut self.gyro_lp, g, k);
-            still &= (g - lp).norm_squared() < p.gyro_dev_rad_s.powi(2) && g.norm_squared() < p.gyro_max_rad_s.powi(2);
+            // `&`, not `&&`: in motion the first test is a coin flip, and a branch on it costs more
+            // than the second test (~1 % of the core's time in WebAssembly).
+            still &= ((g - lp).norm_squared() < p.gyro_dev_rad_s.powi(2)) & (g.norm_squared() < p.gyro_max_rad_s.powi(2));
         }
         if let Some(a) = accel {
             let lp = low_pass_k(&mut self.accel_lp, a, k);
