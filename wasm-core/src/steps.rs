@@ -276,6 +276,11 @@ pub struct StepDetector {
     in_bout: bool,
     last_step_t: f64,
     intervals: Recent<f64, PERIOD_HISTORY>,
+    /// Their median (the step period) and the spacing inside a bout, kept from `intervals` when
+    /// they change: both are asked at every grid value while a candidate waits (a median each
+    /// time was ~3 % of the core's time in WebAssembly).
+    period_s: f64,
+    bout_spacing_s: f64,
     /// (time, height) of recent candidate peaks.
     peaks: Recent<(f64, f64), PEAK_HISTORY>,
     /// The core's latest attitude, for the heading of travel of a peak.
@@ -350,6 +355,8 @@ impl StepDetector {
             in_bout: false,
             last_step_t: f64::NEG_INFINITY,
             intervals: Recent::new(0.0),
+            period_s: 0.5,
+            bout_spacing_s: bout_spacing(&p, 0.5, f64::INFINITY),
             peaks: Recent::new((0.0, 0.0)),
             attitude: UnitQuaternion::identity(),
             baseline_alpha: 1.0 - (-h / p.baseline_tau_s.max(h)).exp(),
@@ -543,21 +550,19 @@ impl StepDetector {
 
     /// Least time between two steps now, s.
     fn spacing(&self) -> f64 {
-        let p = &self.params;
-        if self.in_bout {
-            // Below the walk's own short interval (see `short_ratio`): a merged pair is an interval
-            // of about one stride, which would pull the period up and merge every pair after it.
-            let shortest = self.intervals.iter().cloned().fold(f64::INFINITY, f64::min);
-            let bound = if p.short_ratio > 0.0 { p.short_ratio * shortest } else { f64::INFINITY };
-            p.min_interval_s.max((p.rel_interval * self.period()).min(bound))
-        } else {
-            p.min_interval_s
-        }
+        if self.in_bout { self.bout_spacing_s } else { self.params.min_interval_s }
     }
 
     /// Current step period, s (0.5 before any bout).
     fn period(&self) -> f64 {
-        median(self.intervals.iter().cloned()).unwrap_or(0.5)
+        self.period_s
+    }
+
+    /// `intervals` changed: the period and the spacing follow.
+    fn intervals_changed(&mut self) {
+        self.period_s = median(self.intervals.iter().cloned()).unwrap_or(0.5);
+        let shortest = self.intervals.iter().cloned().fold(f64::INFINITY, f64::min);
+        self.bout_spacing_s = bout_spacing(&self.params, self.period_s, shortest);
     }
 
     fn on_candidate(&mut self, c: Candidate) {
@@ -576,6 +581,7 @@ impl StepDetector {
                     self.emit(Candidate { t: self.last_step_t + 0.5 * dt, ..c });
                 } else if !self.after_weak {
                     self.intervals.push(dt);
+                    self.intervals_changed();
                 }
                 self.emit(c);
                 self.after_weak = false;
@@ -598,6 +604,7 @@ impl StepDetector {
             for w in pending.windows(2) {
                 self.intervals.push(w[1].t - w[0].t);
             }
+            self.intervals_changed();
             for c in pending {
                 self.emit(c);
             }
@@ -673,6 +680,7 @@ impl StepDetector {
         self.in_bout = false;
         self.after_weak = false;
         self.intervals.clear();
+        self.intervals_changed();
         self.step_down.clear();
         self.step_t.clear();
     }
@@ -818,6 +826,14 @@ fn angle_deg(a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
 }
 
 /// Median of up to 8 values (insertion sort on the stack: `sort_by` costs KiBs of WASM).
+/// The least time between two steps inside a bout with this period and shortest recent interval.
+fn bout_spacing(p: &StepParams, period: f64, shortest: f64) -> f64 {
+    // Below the walk's own short interval (see `short_ratio`): a merged pair is an interval of
+    // about one stride, which would pull the period up and merge every pair after it.
+    let bound = if p.short_ratio > 0.0 { p.short_ratio * shortest } else { f64::INFINITY };
+    p.min_interval_s.max((p.rel_interval * period).min(bound))
+}
+
 fn median(values: impl Iterator<Item = f64>) -> Option<f64> {
     let mut s = [0.0f64; 8];
     let mut n = 0;
