@@ -267,6 +267,9 @@ pub struct StepDetector {
     // Filters.
     lp: Biquad,
     baseline: f64,
+    /// Grid values since the start (the settled first one included), counted until the
+    /// baseline's memory is longer.
+    grid_ticks: f64,
     started: bool,
     prev: [f64; 2],
     valley: f64,
@@ -342,6 +345,7 @@ impl StepDetector {
             bin_area: 0.0,
             lp: Biquad::lowpass(p.lowpass_hz, p.grid_hz),
             baseline: 0.0,
+            grid_ticks: 1.0,
             started: false,
             prev: [0.0; 2],
             valley: f64::INFINITY,
@@ -463,7 +467,15 @@ impl StepDetector {
             self.baseline = m0;
             self.prev = [0.0; 2];
         }
-        self.baseline += (m - self.baseline) * self.baseline_alpha;
+        // The mean of the values so far until the baseline's own memory is longer: one reading
+        // is a poor estimate of g, and the first second's peaks are measured against it.
+        let alpha = if self.grid_ticks * self.baseline_alpha < 1.0 {
+            self.grid_ticks += 1.0;
+            1.0 / self.grid_ticks
+        } else {
+            self.baseline_alpha
+        };
+        self.baseline += (m - self.baseline) * alpha;
         self.gravity += (self.accel - self.gravity) * self.gravity_alpha;
         let y = self.lp.step(m) - self.baseline;
         let [y2, y1] = self.prev;
