@@ -480,7 +480,8 @@ impl StepDetector {
         let y = self.lp.step(m) - self.baseline;
         let [y2, y1] = self.prev;
         if y1 > y2 && y1 >= y {
-            self.on_peak(t - self.h, y1);
+            let (dt, top) = vertex(y2, y1, y);
+            self.on_peak(t - self.h + dt * self.h, top);
         }
         self.valley = self.valley.min(y1);
         self.prev = [y1, y];
@@ -823,6 +824,19 @@ impl<T: Copy, const N: usize> Recent<T, N> {
     fn as_slice(&self) -> &[T] {
         &self.v[..self.n]
     }
+}
+
+/// The vertex of the parabola through three grid values around a local maximum `y1`: its offset
+/// from the middle one in grid steps (within ±0.5) and its height. The grid time of the maximum
+/// is off by up to half a step (10 ms at 50 Hz, 2 % of a step's interval), which the ratio tests
+/// on intervals and the choice between two close peaks would otherwise depend on.
+fn vertex(y0: f64, y1: f64, y2: f64) -> (f64, f64) {
+    let curvature = y0 - 2.0 * y1 + y2;
+    if !(curvature < 0.0) {
+        return (0.0, y1);
+    }
+    let d = (0.5 * (y0 - y2) / curvature).clamp(-0.5, 0.5);
+    (d, y1 - 0.25 * (y0 - y2) * d)
 }
 
 fn angle_deg(a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
