@@ -705,6 +705,11 @@ impl StepDetector {
                 self.held.push(c);
                 return;
             }
+            if p.handling_deg > 0.0 {
+                // A held step from before the phone turned (put into a bag or pocket) was handling.
+                let limit = p.handling_deg;
+                self.held.retain(|h| angle_deg(&h.down, &c.down) <= limit);
+            }
         }
         for h in std::mem::take(&mut self.held) {
             self.report(h);
