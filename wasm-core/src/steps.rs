@@ -648,9 +648,14 @@ impl StepDetector {
         let (t0, t1) = (t[0], t[n - 1]);
         let step = (t1 - t0) / (n - 1) as f64;
         let stride = t[2..].iter().zip(t).map(|(b, a)| b - a).sum::<f64>() / (n - 2) as f64;
-        // A window shorter than the lag says nothing about periodicity: no evidence either way.
-        let c = |lag: f64| self.history.correlation(t0, t1, lag, lag, self.h).unwrap_or(1.0);
-        c(step).max(c(stride))
+        // A window shorter than a lag says nothing at that lag; with neither lag (too little
+        // signal kept) there is no evidence either way. Not a pass when only the stride is
+        // missing: right after the start the step lag alone must show it.
+        let c = |lag: f64| self.history.correlation(t0, t1, lag, lag, self.h);
+        match (c(step), c(stride)) {
+            (None, None) => 1.0,
+            (a, b) => a.unwrap_or(-1.0).max(b.unwrap_or(-1.0)),
+        }
     }
 
     /// A weak peak is a step unless it is faint and does not repeat the stride.
