@@ -267,6 +267,9 @@ pub struct StepDetector {
     // Filters.
     lp: Biquad,
     baseline: f64,
+    /// Grid values since the start (the settled first one included), counted until the
+    /// baseline's memory is longer.
+    grid_ticks: f64,
     started: bool,
     prev: [f64; 2],
     valley: f64,
@@ -347,6 +350,7 @@ impl StepDetector {
             bin_area: 0.0,
             lp: Biquad::lowpass(p.lowpass_hz, p.grid_hz),
             baseline: 0.0,
+            grid_ticks: 1.0,
             started: false,
             prev: [0.0; 2],
             valley: f64::INFINITY,
@@ -470,12 +474,21 @@ impl StepDetector {
             self.baseline = m0;
             self.prev = [0.0; 2];
         }
-        self.baseline += (m - self.baseline) * self.baseline_alpha;
+        // The mean of the values so far until the baseline's own memory is longer: one reading
+        // is a poor estimate of g, and the first second's peaks are measured against it.
+        let alpha = if self.grid_ticks * self.baseline_alpha < 1.0 {
+            self.grid_ticks += 1.0;
+            1.0 / self.grid_ticks
+        } else {
+            self.baseline_alpha
+        };
+        self.baseline += (m - self.baseline) * alpha;
         self.gravity += (self.accel - self.gravity) * self.gravity_alpha;
         let y = self.lp.step(m) - self.baseline;
         let [y2, y1] = self.prev;
         if y1 > y2 && y1 >= y {
-            self.on_peak(t - self.h, y1);
+            let (dt, top) = vertex(y2, y1, y);
+            self.on_peak(t - self.h + dt * self.h, top);
         }
         self.valley = self.valley.min(y1);
         self.prev = [y1, y];
@@ -642,9 +655,14 @@ impl StepDetector {
         let (t0, t1) = (t[0], t[n - 1]);
         let step = (t1 - t0) / (n - 1) as f64;
         let stride = t[2..].iter().zip(t).map(|(b, a)| b - a).sum::<f64>() / (n - 2) as f64;
-        // A window shorter than the lag says nothing about periodicity: no evidence either way.
-        let c = |lag: f64| self.history.correlation(t0, t1, lag, lag, self.h).unwrap_or(1.0);
-        c(step).max(c(stride))
+        // A window shorter than a lag says nothing at that lag; with neither lag (too little
+        // signal kept) there is no evidence either way. Not a pass when only the stride is
+        // missing: right after the start the step lag alone must show it.
+        let c = |lag: f64| self.history.correlation(t0, t1, lag, lag, self.h);
+        match (c(step), c(stride)) {
+            (None, None) => 1.0,
+            (a, b) => a.unwrap_or(-1.0).max(b.unwrap_or(-1.0)),
+        }
     }
 
     /// A weak peak is a step unless it is faint and does not repeat the stride.
@@ -699,6 +717,11 @@ impl StepDetector {
             if n < k || self.periodicity(&self.step_t.as_slice()[n - k..]) < p.periodicity {
                 self.held.push(c);
                 return;
+            }
+            if p.handling_deg > 0.0 {
+                // A held step from before the phone turned (put into a bag or pocket) was handling.
+                let limit = p.handling_deg;
+                self.held.retain(|h| angle_deg(&h.down, &c.down) <= limit);
             }
         }
         for h in std::mem::take(&mut self.held) {
@@ -819,6 +842,19 @@ impl<T: Copy, const N: usize> Recent<T, N> {
     fn as_slice(&self) -> &[T] {
         &self.v[..self.n]
     }
+}
+
+/// The vertex of the parabola through three grid values around a local maximum `y1`: its offset
+/// from the middle one in grid steps (within ±0.5) and its height. The grid time of the maximum
+/// is off by up to half a step (10 ms at 50 Hz, 2 % of a step's interval), which the ratio tests
+/// on intervals and the choice between two close peaks would otherwise depend on.
+fn vertex(y0: f64, y1: f64, y2: f64) -> (f64, f64) {
+    let curvature = y0 - 2.0 * y1 + y2;
+    if !(curvature < 0.0) {
+        return (0.0, y1);
+    }
+    let d = (0.5 * (y0 - y2) / curvature).clamp(-0.5, 0.5);
+    (d, y1 - 0.25 * (y0 - y2) * d)
 }
 
 fn angle_deg(a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
