@@ -286,14 +286,11 @@ pub struct StepDetector {
     bout_spacing_s: f64,
     /// (time, height) of recent candidate peaks.
     peaks: Recent<(f64, f64), PEAK_HISTORY>,
-    /// The core's latest attitude, for the heading of travel of a peak.
-    attitude: UnitQuaternion<f64>,
     /// Baseline low-pass gain per grid step.
     baseline_alpha: f64,
-    /// The latest reading (clipped); its low-pass with `GRAVITY_TAU_S` (device frame), once per
-    /// grid step with a fixed gain rather than per sample with a varying one; and the directions
-    /// of the last two steps: a fast change means the phone is being handled, not carried.
-    accel: Vector3<f64>,
+    /// The reading's low-pass with `GRAVITY_TAU_S` (device frame), once per grid step (with the
+    /// latest reading) with a fixed gain rather than per sample with a varying one; and the
+    /// directions of the last two steps: a fast change means the phone is being handled, not carried.
     gravity_alpha: f64,
     gravity: Vector3<f64>,
     step_down: Recent<Vector3<f64>, 2>,
@@ -362,9 +359,7 @@ impl StepDetector {
             period_s: 0.5,
             bout_spacing_s: bout_spacing(&p, 0.5, f64::INFINITY),
             peaks: Recent::new((0.0, 0.0)),
-            attitude: UnitQuaternion::identity(),
             baseline_alpha: 1.0 - (-h / p.baseline_tau_s.max(h)).exp(),
-            accel: Vector3::new(0.0, 0.0, STANDARD_GRAVITY),
             gravity_alpha: 1.0 - (-h / GRAVITY_TAU_S).exp(),
             gravity: Vector3::new(0.0, 0.0, STANDARD_GRAVITY),
             step_down: Recent::new(Vector3::zeros()),
@@ -403,11 +398,9 @@ impl StepDetector {
     pub fn update(&mut self, t: f64, accel: Option<&Vector3<f64>>, q: &UnitQuaternion<f64>) -> Option<StepEvent> {
         if let Some(a) = accel {
             if t.is_finite() && all_finite(a.as_slice()) {
-                self.attitude = *q;
                 let n = a.norm();
                 let (a, n) = if n > MAX_ACCEL { (a * (MAX_ACCEL / n), MAX_ACCEL) } else { (*a, n) };
-                self.accel = a;
-                self.feed(t, n);
+                self.feed(t, n, &a, q);
             }
         }
         (!self.events.is_empty()).then(|| self.events.remove(0))
@@ -427,7 +420,9 @@ impl StepDetector {
         self.events = events;
     }
 
-    fn feed(&mut self, t: f64, m: f64) {
+    /// |a| = `m` at `t`; the reading `a` (clipped) and attitude `q` go to the grid steps it ends
+    /// (passed down, not stored: most samples end none that needs them).
+    fn feed(&mut self, t: f64, m: f64, a: &Vector3<f64>, q: &UnitQuaternion<f64>) {
         let Some((t0, m0)) = self.last else {
             self.last = Some((t, m));
             self.bin_start = t;
@@ -457,7 +452,7 @@ impl StepDetector {
             let value = self.bin_area * self.params.grid_hz;
             self.bin_area = 0.0;
             self.bin_start = edge;
-            self.on_grid(edge - 0.5 * self.h, value);
+            self.on_grid(edge - 0.5 * self.h, value, a, q);
             ta = edge;
             ma = me;
         }
@@ -465,7 +460,7 @@ impl StepDetector {
     }
 
     /// One grid value `m` (mean |a| over the bin centred on `t`).
-    fn on_grid(&mut self, t: f64, m: f64) {
+    fn on_grid(&mut self, t: f64, m: f64, a: &Vector3<f64>, q: &UnitQuaternion<f64>) {
         if !self.started {
             // Start from the first reading unless it is implausible for a phone at rest (a spike).
             let m0 = if (5.0..15.0).contains(&m) { m } else { STANDARD_GRAVITY };
@@ -483,12 +478,12 @@ impl StepDetector {
             self.baseline_alpha
         };
         self.baseline += (m - self.baseline) * alpha;
-        self.gravity += (self.accel - self.gravity) * self.gravity_alpha;
+        self.gravity += (a - self.gravity) * self.gravity_alpha;
         let y = self.lp.step(m) - self.baseline;
         let [y2, y1] = self.prev;
         if y1 > y2 && y1 >= y {
             let (dt, top) = vertex(y2, y1, y);
-            self.on_peak(t - self.h + dt * self.h, top);
+            self.on_peak(t - self.h + dt * self.h, top, q);
         }
         self.valley = self.valley.min(y1);
         self.prev = [y1, y];
@@ -519,7 +514,7 @@ impl StepDetector {
         }
     }
 
-    fn on_peak(&mut self, t: f64, y: f64) {
+    fn on_peak(&mut self, t: f64, y: f64, q: &UnitQuaternion<f64>) {
         let p = &self.params;
         let swing = y - self.valley;
         // Only recent peaks count, and a median of at least three: one spike cannot hold the
@@ -539,14 +534,14 @@ impl StepDetector {
             if y >= least && self.weak.is_none_or(|w| y > w.peak.peak) {
                 let period = self.period();
                 if (0.6..=1.4).contains(&((t - self.last_step_t) / period)) {
-                    let c = Candidate { t, peak: y, heading: heading_of_travel(&self.attitude), down: self.gravity.normalize() };
+                    let c = Candidate { t, peak: y, heading: heading_of_travel(q), down: self.gravity.normalize() };
                     self.weak = Some(WeakPeak { peak: c, due: self.last_step_t + WEAK_WAIT * period, faint: y < weak_min });
                 }
             }
             return;
         }
         self.valley = y;
-        let new = Candidate { t, peak: y, heading: heading_of_travel(&self.attitude), down: self.gravity.normalize() };
+        let new = Candidate { t, peak: y, heading: heading_of_travel(q), down: self.gravity.normalize() };
         match self.candidate {
             Some(c) if t - c.t <= self.spacing() => {
                 if y > c.peak {
