@@ -757,10 +757,10 @@ impl History {
         self.t_last = t;
     }
 
-    /// The value `k` grid steps before the newest.
-    fn back(&self, k: usize) -> f64 {
+    /// Index of the value `k` (< the length) grid steps before the newest.
+    fn index_back(&self, k: usize) -> usize {
         let len = self.y.len();
-        self.y[(self.next + len - 1 - k % len) % len]
+        (self.next + len - 1 - k) % len
     }
 
     /// Normalized correlation of the signal over [t0, t1] (the part still kept, grid step `h`)
@@ -776,8 +776,13 @@ impl History {
         }
         let (first, last, shift) = (first as usize, last as usize, shift as usize);
         let (mut sx, mut sy, mut sxx, mut syy, mut sxy) = (0.0, 0.0, 0.0, 0.0, 0.0);
-        for i in last..=first {
-            let (x, y) = (self.back(i), self.back(i + shift));
+        // Two indices walking back through the ring (a remainder per value was most of the cost).
+        let len = self.y.len();
+        let (mut ix, mut iy) = (self.index_back(last), self.index_back(last + shift));
+        for _ in last..=first {
+            let (x, y) = (self.y[ix], self.y[iy]);
+            ix = if ix == 0 { len - 1 } else { ix - 1 };
+            iy = if iy == 0 { len - 1 } else { iy - 1 };
             sx += x;
             sy += y;
             sxx += x * x;
