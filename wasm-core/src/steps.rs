@@ -639,13 +639,14 @@ impl StepDetector {
         ratio(1) <= p.confirm_ratio && (t.len() < 4 || ratio(2) <= p.stride_ratio)
     }
 
-    /// How periodic the signal is across the peaks at times `t` (oldest first): its normalized
-    /// correlation with itself one step and one stride (left and right steps may differ) earlier,
-    /// the larger.
-    fn periodicity(&self, t: &[f64]) -> f64 {
+    /// The signal across the peaks at times `t` (oldest first) is periodic: its normalized
+    /// correlation with itself one step or one stride (left and right steps may differ) earlier,
+    /// the larger, reaches `least`. (The stride's is not computed when the step's suffices: this
+    /// runs at every step of a walk.)
+    fn periodic(&self, t: &[f64], least: f64) -> bool {
         let n = t.len();
         if n < 3 {
-            return 1.0;
+            return true;
         }
         let (t0, t1) = (t[0], t[n - 1]);
         let step = (t1 - t0) / (n - 1) as f64;
@@ -654,9 +655,13 @@ impl StepDetector {
         // signal kept) there is no evidence either way. Not a pass when only the stride is
         // missing: right after the start the step lag alone must show it.
         let c = |lag: f64| self.history.correlation(t0, t1, lag, lag, self.h);
-        match (c(step), c(stride)) {
-            (None, None) => 1.0,
-            (a, b) => a.unwrap_or(-1.0).max(b.unwrap_or(-1.0)),
+        let by_step = c(step);
+        if by_step.is_some_and(|a| a >= least) {
+            return true;
+        }
+        match (by_step, c(stride)) {
+            (None, None) => true,
+            (a, b) => a.unwrap_or(-1.0).max(b.unwrap_or(-1.0)) >= least,
         }
     }
 
@@ -709,7 +714,7 @@ impl StepDetector {
         if p.periodicity > 0.0 {
             let k = p.confirm_steps.clamp(3, 8);
             let n = self.step_t.len();
-            if n < k || self.periodicity(&self.step_t.as_slice()[n - k..]) < p.periodicity {
+            if n < k || !self.periodic(&self.step_t.as_slice()[n - k..], p.periodicity) {
                 self.held.push(c);
                 return;
             }
