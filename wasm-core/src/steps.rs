@@ -866,7 +866,6 @@ fn angle_deg(a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
     a.dot(b).clamp(-1.0, 1.0).acos().to_degrees()
 }
 
-/// Median of up to 8 values (insertion sort on the stack: `sort_by` costs KiBs of WASM).
 /// The least time between two steps inside a bout with this period and shortest recent interval.
 fn bout_spacing(p: &StepParams, period: f64, shortest: f64) -> f64 {
     // Below the walk's own short interval (see `short_ratio`): a merged pair is an interval of
@@ -875,6 +874,7 @@ fn bout_spacing(p: &StepParams, period: f64, shortest: f64) -> f64 {
     p.min_interval_s.max((p.rel_interval * period).min(bound))
 }
 
+/// Median of up to 8 values (insertion sort on the stack: `sort_by` costs KiBs of WASM).
 fn median(values: impl Iterator<Item = f64>) -> Option<f64> {
     let mut s = [0.0f64; 8];
     let mut n = 0;
