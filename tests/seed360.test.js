@@ -38,13 +38,12 @@ test("seed-360, 60 minutes: static drifts to a few degrees, seed and fused stay 
   const s = res.static;
   assert.ok(s.early < 1.5 && s.late > 4 && s.late < 7, `static: ${s.early}° early, ${s.late}° late`);
   assert.ok(s.x > 3 && s.x < 5 && s.y > 3 && s.y < 5, `static means ${s.x}°, ${s.y}°`);
-  // The compensating methods, measured 2026-12-13 (seed 0.87 / 0.68; fused 0.33 / 0.16, worst 0.47):
-  // under the study's 1° on both axes, each well below static. The bounds sit a little above those
-  // numbers; fused's are issue 6's targets (mean ≤ 0.3° over both axes, worst ≤ 1°).
+  // The compensating methods, measured 2026-12-17 (seed 0.74 / 0.55; fused 0.26 / 0.14, worst 0.40;
+  // seeds 2 and 3: fused 0.29 / 0.14 and 0.27 / 0.14): under the study's 1° on both axes, each well
+  // below static. fused's bounds are issue 6's targets (mean ≤ 0.3° about each axis, worst ≤ 1°).
   for (const m of ["seed", "fused"]) {
     assert.ok(res[m].x < s.x / 3 && res[m].y < s.y / 3, `${m} vs static: ${JSON.stringify(res[m])}`);
   }
   assert.ok(res.seed.x < 1.0 && res.seed.y < 0.8, `seed means ${res.seed.x}°, ${res.seed.y}°`);
-  assert.ok(res.fused.x < 0.4 && res.fused.y < 0.25, `fused means ${res.fused.x}°, ${res.fused.y}°`);
-  assert.ok((res.fused.x + res.fused.y) / 2 <= 0.3 && res.fused.worst <= 1, `fused: mean ${(res.fused.x + res.fused.y) / 2}°, worst ${res.fused.worst}°`);
+  assert.ok(res.fused.x <= 0.3 && res.fused.y <= 0.3 && res.fused.worst <= 1, `fused means ${res.fused.x}°, ${res.fused.y}°, worst ${res.fused.worst}°`);
 });

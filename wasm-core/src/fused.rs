@@ -54,6 +54,10 @@ pub struct FusedParams {
     /// Extra white tilt noise per unit of disturbance (| |a| − g₀ | / g, g₀ = |a| as this
     /// accelerometer reads it at rest), rad.
     pub tilt_disturbance_gain: f64,
+    /// Extra white tilt noise per unit of turn rate (the largest since the last update), rad per
+    /// rad/s: a turning phone's accelerometer also reads the lever arm's centripetal and
+    /// tangential accelerations, and its own bias turning with it.
+    pub tilt_rate_noise: f64,
     /// Time constant of the disturbance low-pass, s, and of g₀'s (at rest), s.
     pub disturbance_tau_s: f64,
     pub gravity_tau_s: f64,
@@ -109,11 +113,12 @@ impl Default for FusedParams {
             bias_init: 0.15f64.to_radians(),
             large_bias_init: 2f64.to_radians(),
             bias_max: 0.6,
-            accel_tau_s: 0.15,
+            accel_tau_s: 0.1,
             tilt_noise: 0.01,
             tilt_noise_rest: 0.02,
             noise_interval_s: 1.0 / 15.0,
             tilt_disturbance_gain: 3.0,
+            tilt_rate_noise: 0.02,
             disturbance_tau_s: 0.5,
             gravity_tau_s: 2.0,
             tilt_error_sigma: 0.015,
@@ -162,6 +167,8 @@ pub struct FusedFilter {
     since_init_s: f64,
     /// Seconds since the rate last exceeded `turn_rate`.
     since_turn_s: f64,
+    /// The largest rate over the interval last predicted, rad/s.
+    rate: f64,
     correction_rate: Vector2<f64>,
     last_heading_innovation: Option<f64>,
     heading_rate: f64,
@@ -197,6 +204,7 @@ impl FusedFilter {
             since_heading_s: f64::INFINITY,
             since_init_s: 0.0,
             since_turn_s: f64::INFINITY,
+            rate: 0.0,
             correction_rate: Vector2::zeros(),
             last_heading_innovation: None,
             heading_rate: 0.0,
@@ -279,6 +287,7 @@ impl FusedFilter {
         self.tilt_error *= phi;
         self.since_heading_s += h;
         self.since_turn_s = if rate > self.params.turn_rate { 0.0 } else { self.since_turn_s + h };
+        self.rate = rate;
     }
 
     /// Feeds one accelerometer reading (device frame) seen at attitude `q`, `dt` s after the last.
@@ -318,7 +327,8 @@ impl FusedFilter {
         hm[(1, 7)] = 1.0;
         let p = &self.params;
         let base = if rest { p.tilt_noise_rest } else { p.tilt_noise };
-        let var = (base * base + (p.tilt_disturbance_gain * self.disturbance * (1.0 / G)).powi(2)) * self.per_update(h);
+        let var = (base * base + (p.tilt_disturbance_gain * self.disturbance * (1.0 / G)).powi(2) + (p.tilt_rate_noise * self.rate).powi(2))
+            * self.per_update(h);
         let rm = SMatrix::<f64, 2, 2>::identity() * var;
         // Tilt never corrects the heading through correlations, and teaches the bias only once the
         // bias is known to be large (see `watch_corrections`): measured on real phones, either one
