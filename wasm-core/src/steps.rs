@@ -281,7 +281,7 @@ pub struct StepDetector {
     intervals: Recent<f64, PERIOD_HISTORY>,
     /// Their median (the step period) and the spacing inside a bout, kept from `intervals` when
     /// they change: both are asked at every grid value while a candidate waits (a median each
-    /// time was ~3 % of the core's time in WebAssembly).
+    /// time was ~1.5 % of the core's time in WebAssembly).
     period_s: f64,
     bout_spacing_s: f64,
     /// (time, height) of recent candidate peaks.
