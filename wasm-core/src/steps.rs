@@ -200,10 +200,11 @@ pub fn heading_of_travel(q: &UnitQuaternion<f64>) -> Option<f64> {
     let w = -back.z * back.z.abs();
     let x = back.x + w * top.x;
     let y = back.y + w * top.y;
-    if !(x.is_finite() && y.is_finite()) || x.hypot(y) < 0.25 {
+    if !(x.is_finite() && y.is_finite()) || x * x + y * y < 0.25 * 0.25 {
         return None;
     }
-    Some(x.atan2(y).to_degrees().rem_euclid(360.0))
+    let deg = x.atan2(y).to_degrees();
+    Some(if deg < 0.0 { deg + 360.0 } else { deg })
 }
 
 /// 2nd-order Butterworth low-pass (bilinear transform), direct form II transposed.
@@ -736,10 +737,12 @@ impl StepDetector {
     }
 }
 
-/// The last values of a signal on the grid, the newest at `t_last`.
+/// The last `len` values of a signal on the grid, the newest at `t_last`. A ring written twice
+/// (at i and i + len), so that any stretch of it is one slice.
 #[derive(Clone, Debug)]
 struct History {
     y: Vec<f64>,
+    len: usize,
     next: usize,
     filled: usize,
     t_last: f64,
@@ -747,25 +750,28 @@ struct History {
 
 impl History {
     fn new(len: usize) -> Self {
-        History { y: vec![0.0; len.max(1)], next: 0, filled: 0, t_last: 0.0 }
+        let len = len.max(1);
+        History { y: vec![0.0; 2 * len], len, next: 0, filled: 0, t_last: 0.0 }
     }
 
     fn push(&mut self, t: f64, y: f64) {
         self.y[self.next] = y;
+        self.y[self.next + self.len] = y;
         self.next += 1;
-        if self.next == self.y.len() {
+        if self.next == self.len {
             self.next = 0;
         }
-        if self.filled < self.y.len() {
+        if self.filled < self.len {
             self.filled += 1;
         }
         self.t_last = t;
     }
 
-    /// Index of the value `k` (< the length) grid steps before the newest.
-    fn index_back(&self, k: usize) -> usize {
-        let len = self.y.len();
-        (self.next + len - 1 - k) % len
+    /// The values from `first` to `last` (≥ `last`, < the length) grid steps before the newest,
+    /// oldest first.
+    fn stretch(&self, first: usize, last: usize) -> &[f64] {
+        let newest = self.next + self.len - 1;
+        &self.y[newest - first..=newest - last]
     }
 
     /// Normalized correlation of the signal over [t0, t1] (the part still kept, grid step `h`)
@@ -781,13 +787,9 @@ impl History {
         }
         let (first, last, shift) = (first as usize, last as usize, shift as usize);
         let (mut sx, mut sy, mut sxx, mut syy, mut sxy) = (0.0, 0.0, 0.0, 0.0, 0.0);
-        // Two indices walking back through the ring (a remainder per value was most of the cost).
-        let len = self.y.len();
-        let (mut ix, mut iy) = (self.index_back(last), self.index_back(last + shift));
-        for _ in last..=first {
-            let (x, y) = (self.y[ix], self.y[iy]);
-            ix = if ix == 0 { len - 1 } else { ix - 1 };
-            iy = if iy == 0 { len - 1 } else { iy - 1 };
+        // Newest first, as the sums always ran.
+        let (xs, ys) = (self.stretch(first, last), self.stretch(first + shift, last + shift));
+        for (&x, &y) in xs.iter().rev().zip(ys.iter().rev()) {
             sx += x;
             sy += y;
             sxx += x * x;
