@@ -13,7 +13,9 @@
 //!    open a bout and are all reported then (with their own times). Inside a bout a gap of about
 //!    two periods counts one missed weak step, at a weaker peak about one period after the last
 //!    step when there is one (also the step that ends a walk; a faint one only if its waveform
-//!    repeats the same foot's step a stride earlier); a longer pause ends the bout. This
+//!    repeats the same foot's step a stride earlier); a longer pause ends the bout. When a bout
+//!    opens, a peak about one period before it whose waveform repeats a stride later is the
+//!    walk's first step (too soft or slow to confirm the bout). This
 //!    is what keeps turning, tilting and small shakes from counting.
 //! 5. A bout's steps are reported only while the signal over its last steps repeats itself from
 //!    step to step or stride to stride (`periodicity`): handling the phone at a walking pace does not.
@@ -87,6 +89,12 @@ pub struct StepParams {
     /// a walk often has a peak that small (the phone on the other leg, in a bag), a stray bump
     /// does not repeat the step's waveform. 0 = off. Default 0.4.
     pub weak_similarity: f64,
+    /// When a bout opens, the largest peak 0.95-1.4 periods before its first step (above the
+    /// faint floor of `weak_similarity`) is the walk's first step if the signal around it
+    /// (±0.4 periods) correlates with the signal one stride later (the same foot's step) by at
+    /// least this: the first step from standing is often too weak or too slow to confirm the
+    /// bout. 0 = off. Default 0.7.
+    pub start_similarity: f64,
 }
 
 impl StepParams {
@@ -118,6 +126,7 @@ impl StepParams {
             "max_gap_s" => p.max_gap_s = value,
             "periodicity" => p.periodicity = value,
             "weak_similarity" => p.weak_similarity = value,
+            "start_similarity" => p.start_similarity = value,
             _ => return Err("unknown step parameter"),
         }
         Ok(())
@@ -147,6 +156,7 @@ impl Default for StepParams {
             max_gap_s: 0.5,
             periodicity: 0.25,
             weak_similarity: 0.4,
+            start_similarity: 0.7,
         }
     }
 }
@@ -182,6 +192,9 @@ const HELD_AT_END: usize = 2;
 const FAINT: f64 = 0.5;
 /// Half the stretch of signal around a faint peak compared with a stride earlier, periods.
 const FAINT_HALF_WINDOW: f64 = 0.4;
+/// A walk's first step comes at least this many periods before the bout's first one: a step
+/// from standing is slower, not quicker (an earlier peak is a weight shift before walking).
+const FIRST_STEP_MIN: f64 = 0.95;
 
 /// The world heading the phone faces, in degrees clockwise from world +Y (`atan2(x, y)`, [0, 360)).
 ///
@@ -337,6 +350,7 @@ impl StepDetector {
         fix(&mut p.weak_rel, 0.0, 1.0, d.weak_rel);
         fix(&mut p.periodicity, 0.0, 1.0, d.periodicity);
         fix(&mut p.weak_similarity, 0.0, 1.0, d.weak_similarity);
+        fix(&mut p.start_similarity, 0.0, 1.0, d.start_similarity);
         p.confirm_steps = p.confirm_steps.clamp(1, 64);
         let h = 1.0 / p.grid_hz;
         StepDetector {
@@ -613,6 +627,10 @@ impl StepDetector {
                 self.intervals.push(w[1].t - w[0].t);
             }
             self.intervals_changed();
+            // Held with the bout's first steps: reported with them, not a step of the rhythm tests.
+            if let Some(first) = self.first_step(&pending) {
+                self.held.push(first);
+            }
             for c in pending {
                 self.emit(c);
             }
@@ -663,6 +681,28 @@ impl StepDetector {
             (None, None) => true,
             (a, b) => a.unwrap_or(-1.0).max(b.unwrap_or(-1.0)) >= least,
         }
+    }
+
+    /// The walk's first step before the confirming candidates `c` (see `start_similarity`): the
+    /// largest peak kept in the signal 0.95-1.4 periods before them (and after the last step
+    /// reported), if its waveform repeats a stride later. Heading and gravity are the next
+    /// step's: a bare peak has none of its own.
+    fn first_step(&self, c: &[Candidate]) -> Option<Candidate> {
+        let p = &self.params;
+        if p.start_similarity <= 0.0 || c.len() < 2 {
+            return None;
+        }
+        let period = self.period();
+        let from = (c[0].t - 1.4 * period).max(self.last_step_t + self.bout_spacing_s);
+        let (t, y) = self.history.largest_peak(from, c[0].t - FIRST_STEP_MIN * period, self.h)?;
+        let typical = median(self.peaks.iter().map(|&(_, y)| y)).unwrap_or(0.0);
+        if y < FAINT * (0.5 * p.min_peak_m_s2).max(p.weak_rel * typical) {
+            return None;
+        }
+        let (stride, half) = (c[1].t - t, FAINT_HALF_WINDOW * period);
+        let later = t + stride;
+        let r = self.history.correlation(later - half, later + half, stride, half, self.h)?;
+        (r >= p.start_similarity).then_some(Candidate { t, peak: y, ..c[0] })
     }
 
     /// A weak peak is a step unless it is faint and does not repeat the stride.
@@ -766,6 +806,28 @@ impl History {
     fn index_back(&self, k: usize) -> usize {
         let len = self.y.len();
         (self.next + len - 1 - k) % len
+    }
+
+    /// The largest local maximum kept with its vertex in [t0, t1] (grid step `h`): (time, height).
+    fn largest_peak(&self, t0: f64, t1: f64, h: f64) -> Option<(f64, f64)> {
+        let k = |t: f64| ((self.t_last - t) / h).round();
+        let last = k(t1).max(1.0);
+        let first = k(t0).min(self.filled as f64 - 2.0);
+        if !(first >= last) {
+            return None;
+        }
+        let mut best: Option<(f64, f64)> = None;
+        for i in last as usize..=first as usize {
+            let (y0, y1, y2) = (self.y[self.index_back(i + 1)], self.y[self.index_back(i)], self.y[self.index_back(i - 1)]);
+            if y1 > y0 && y1 >= y2 {
+                let (d, top) = vertex(y0, y1, y2);
+                let t = self.t_last - (i as f64 - d) * h;
+                if (t0..=t1).contains(&t) && best.is_none_or(|(_, b)| top > b) {
+                    best = Some((t, top));
+                }
+            }
+        }
+        best
     }
 
     /// Normalized correlation of the signal over [t0, t1] (the part still kept, grid step `h`)
@@ -1157,6 +1219,62 @@ mod tests {
         assert_eq!(count(0.4, After::Step(0.04), 0.0), 20);
         // As faint a bump of another shape is no step.
         assert_eq!(count(0.6, After::Bump(0.12), 0.4), 20);
+    }
+
+    #[test]
+    fn a_walks_soft_first_step_counts_only_when_it_repeats_the_stride() {
+        // 19 steps at 1.8 steps/s, and before them `before`, its centre `lead` periods before
+        // the first of them, then a still phone with small noise.
+        enum Before {
+            /// The walk's step, this much as strong: a soft first step from standing.
+            Step(f64),
+            /// A 4 Hz burst (fidgeting with the phone): not a step.
+            Burst,
+            /// Two taps 0.25 s apart: not a step.
+            Taps,
+        }
+        let count = |before: Before, lead: f64, start_similarity: f64| {
+            let mut d = StepDetector::new(StepParams { start_similarity, ..StepParams::default() });
+            let mut rng = Lcg(3);
+            let hz = 1.8;
+            // One step of `walk_accel` with its impact at `tc`: its phases -0.116..0.884, where
+            // the signal is zero.
+            let step = |t: f64, tc: f64| {
+                let t0 = tc - 0.15 / hz;
+                let ph = (t - t0) * hz;
+                if !(-0.116..0.884).contains(&ph) { 0.0 } else { walk_accel(t, t0 - 1.0 / hz, f64::INFINITY, hz) }
+            };
+            let t_first = 2.0 + (1.0 - lead) / hz;
+            for k in 0..(20 * 60) {
+                let t = k as f64 / 60.0;
+                let u = t - t_first;
+                let walk: f64 = (1..20).map(|n| step(t, 2.0 + n as f64 / hz)).sum();
+                let start = match before {
+                    Before::Step(k) => k * step(t, t_first),
+                    Before::Burst => (2.0 * PI * 4.0 * u).sin() * (-(u / 0.25).powi(2)).exp(),
+                    Before::Taps => 0.6 * ((-(u / 0.06).powi(2)).exp() + (-((u - 0.25) / 0.06).powi(2)).exp()),
+                };
+                let up = 9.81 + walk + start + 0.05 * rng.next();
+                d.update(t, Some(&quantize(Vector3::new(0.0, up, 0.0))), &UnitQuaternion::identity());
+                while d.next_event().is_some() {}
+            }
+            d.count()
+        };
+        // A first step too weak to be a candidate, a little slower than the walk: found when the
+        // bout opens, and only then (0 = off).
+        assert_eq!(count(Before::Step(0.2), 1.15, 0.7), 20);
+        assert_eq!(count(Before::Step(0.2), 1.15, 0.0), 19);
+        // A full first step is a candidate and confirms the bout: not counted twice.
+        assert_eq!(count(Before::Step(1.0), 1.15, 0.7), 20);
+        // Quicker than the walk's period: a weight shift, not its first step.
+        assert_eq!(count(Before::Step(0.2), 0.8, 0.7), 19);
+        // Handling before the walk does not repeat the step's waveform; without the test
+        // (similarity ≈ 0) it would count.
+        for before in [Before::Burst, Before::Taps] {
+            assert_eq!(count(before, 1.15, 0.7), 19);
+        }
+        assert_eq!(count(Before::Burst, 1.15, 0.01), 20);
+        assert_eq!(count(Before::Taps, 1.15, 0.01), 20);
     }
 
     #[test]
