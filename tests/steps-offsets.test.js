@@ -23,8 +23,8 @@ test("dropStart drops the samples before t0 + offset and nothing else", () => {
 
 // Mean over 5 offsets (0-16 ms) of the mean absolute count error, %; measured 60 Hz / native in
 // the comments (docs/STEPS.md), bounds with a margin.
-const MEAN_BOUND = { overall: 1.15, hand: 0.6 }; // 1.091 / 1.075, 0.526 / 0.548 (1.113 / 1.095, 0.556 / 0.548 before the start, peak-time and held-step changes)
-const WORST_OFFSET = 1.2; // overall at any one offset; worst 1.115 (60 Hz, 16 ms; 1.15 before those, 1.52 before short_ratio)
+const MEAN_BOUND = { overall: 1.1, hand: 0.6 }; // 1.057 / 1.043, 0.529 / 0.551 (1.091 / 1.075, 0.526 / 0.548 before the walk's first step; 1.113 / 1.095 before the start, peak-time and held-step changes)
+const WORST_OFFSET = 1.15; // overall at any one offset; worst 1.079 (60 Hz, 16 ms; 1.115 before the walk's first step, 1.15 before the start changes, 1.52 before short_ratio)
 
 test("step counts hold when the input starts a few ms later", { skip: files.length === 0 && `no data set at ${dir}` }, async () => {
   const offsets = [0, 1, 2, 3, 4].map((k) => k * OFFSET_STEP_S);

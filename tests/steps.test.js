@@ -15,17 +15,17 @@ const files = existsSync(dir) ? readdirSync(dir).filter((f) => f.endsWith(".json
 // Mean absolute count error bounds, % (measured 60 Hz / native in the comment).
 const BOUNDS = {
   hand: 0.7, // 0.45 / 0.56
-  armband: 2.5, // 1.98 / 1.98 (truth flicker: see docs/STEPS.md)
+  armband: 2.5, // 1.86 / 1.86 (1.98 before the walk's first step; truth flicker: see docs/STEPS.md)
   "back pocket": 0.7, // 0.38 / 0.56
   "front pocket": 1.3, // 1.05 / 1.05
   "neck pouch": 0.8, // 0.47 / 0.47
-  bag: 1.2, // 0.80 / 0.57
-  "hand, arm swinging": 8.0, // 7.60 / 7.59 (truth flicker)
+  bag: 1.2, // 0.75 / 0.51
+  "hand, arm swinging": 8.0, // 7.41 / 7.40 (truth flicker)
 };
-const OVERALL = 1.2; // 1.05 / 1.08
+const OVERALL = 1.15; // 1.022 / 1.051 (1.050 / 1.079 before the walk's first step)
 // At the browser's 60 Hz, more tightly (the issue's targets are 1.0 and 0.5 %; the figure that
 // counts is the mean over input offsets, tests/steps-offsets.test.js).
-const AT_60 = { overall: 1.1, hand: 0.5 }; // 1.050, 0.45 (0.987 / 0.40 before the start and peak-time changes)
+const AT_60 = { overall: 1.08, hand: 0.5 }; // 1.022, 0.45 (1.050 before the walk's first step; 0.987 / 0.40 before the start and peak-time changes)
 const WORST_FILE = 5; // % except the flicker-heavy files (more than 10 intervals under 0.3 s); worst 2.94
 
 test("step counts on the open step recordings, 60 Hz and native", { skip: files.length === 0 && `no data set at ${dir}` }, async () => {
