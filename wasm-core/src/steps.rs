@@ -814,6 +814,11 @@ impl History {
         &self.y[newest - first..=newest - last]
     }
 
+    /// The value `k` (< the length) grid steps before the newest.
+    fn back(&self, k: usize) -> f64 {
+        self.y[self.next + self.len - 1 - k]
+    }
+
     /// The largest local maximum kept with its vertex in [t0, t1] (grid step `h`): (time, height).
     fn largest_peak(&self, t0: f64, t1: f64, h: f64) -> Option<(f64, f64)> {
         let k = |t: f64| ((self.t_last - t) / h).round();
@@ -824,7 +829,7 @@ impl History {
         }
         let mut best: Option<(f64, f64)> = None;
         for i in last as usize..=first as usize {
-            let (y0, y1, y2) = (self.y[self.index_back(i + 1)], self.y[self.index_back(i)], self.y[self.index_back(i - 1)]);
+            let (y0, y1, y2) = (self.back(i + 1), self.back(i), self.back(i - 1));
             if y1 > y0 && y1 >= y2 {
                 let (d, top) = vertex(y0, y1, y2);
                 let t = self.t_last - (i as f64 - d) * h;
