@@ -9,6 +9,8 @@ import { ROW } from "../../web/src/frames.js";
 
 export const ROOT = join(import.meta.dirname, "../..");
 export const DEFAULT_LOG = join(ROOT, "../shared/datasets/tyrex/Thibaud_Nexus5_NoDist_AR.jsonl");
+/** A walk with the phone in a front pocket (≈ 190 steps in 2 minutes). */
+export const WALK_LOG = join(ROOT, "../shared/datasets/tyrex/Thibaud_Nexus5_NoDist_FrontPocket.jsonl");
 
 /** {name, rows (Float64Array, ROW per sample), samples, rate_hz}; simulates a look-around log when `path` is missing. */
 export async function benchRows(path = DEFAULT_LOG, { minSamples = 60_000, tmp } = {}) {

@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // `npm run bench`: speed and size figures, all in one run on the same data so that the ratios hold
 // on a busy machine. Figures only, never pass/fail. The last line is one JSON object (names stable).
-//   node tools/bench/run.js [--log <file.jsonl>] [--repeats N] [--min-samples N] [--no-browser] [--no-native]
+//   node tools/bench/run.js [--log <file.jsonl>] [--walk-log <file.jsonl>] [--repeats N] [--min-samples N] [--no-browser] [--no-native]
 
 import { spawnSync } from "node:child_process";
 import { existsSync, mkdtempSync, rmSync } from "node:fs";
@@ -13,13 +13,14 @@ import { MotionCore, wasmMemory } from "../core.js";
 import { pushRows } from "../../web/src/core-io.js";
 import { ROW } from "../../web/src/frames.js";
 import { appJsSize, wasmSize } from "../check-size.js";
-import { benchRows, DEFAULT_LOG, ROOT, writeRowsFile } from "./data.js";
+import { benchRows, DEFAULT_LOG, WALK_LOG, ROOT, writeRowsFile } from "./data.js";
 import { rk4Integrate } from "./rk4.js";
 import { firstFrame } from "./first-frame.js";
 
 const { values } = parseArgs({
   options: {
     log: { type: "string", default: DEFAULT_LOG },
+    "walk-log": { type: "string", default: WALK_LOG },
     repeats: { type: "string", default: "40" },
     "min-samples": { type: "string", default: "7000" },
     "no-browser": { type: "boolean", default: false },
@@ -40,12 +41,16 @@ if (values.log !== DEFAULT_LOG && !existsSync(values.log)) {
 const data = await benchRows(values.log, { tmp, minSamples: Number(values["min-samples"]) || 7000 });
 const { rows, samples } = data;
 console.log(`data: ${data.name}, ${samples} samples at ${data.rate_hz.toFixed(1)} Hz; min of ${REPEATS} rounds (plus one warm-up pass)`);
+// The main log is held in front of the face: almost no steps, so the step detector's walking
+// work (bouts, periodicity) hardly runs there. A walk shows what it costs.
+const walk = existsSync(values["walk-log"]) ? await benchRows(values["walk-log"], { tmp, minSamples: Number(values["min-samples"]) || 7000 }) : null;
+if (walk) console.log(`walk: ${walk.name}, ${walk.samples} samples at ${walk.rate_hz.toFixed(1)} Hz`);
 
-/** ns per sample of one pass of `fn` over the data. */
-function once(fn) {
+/** ns per sample of one pass of `fn` over `n` samples. */
+function once(fn, n = samples) {
   const t0 = process.hrtime.bigint();
   fn();
-  return Number(process.hrtime.bigint() - t0) / samples;
+  return Number(process.hrtime.bigint() - t0) / n;
 }
 
 // Keeps results alive so that no engine can drop the work.
@@ -53,7 +58,7 @@ let sink = 0;
 
 /** The core fed in batches of BATCH rows by `push(core, batch)` (which returns a number to keep),
  * then the steps they produced (the detector is inside). */
-function wasmBatches(method, push) {
+function wasmBatches(method, push, rows = data.rows) {
   return () => {
     const core = new MotionCore(method, true, 0);
     for (let o = 0; o < rows.length; o += BATCH * ROW) {
@@ -85,8 +90,8 @@ function wasmSingle(method) {
   };
 }
 
-function madgwick() {
-  const f = new AHRS({ sampleInterval: Math.round(data.rate_hz), algorithm: "Madgwick" }); // its default beta
+function madgwick({ rows, rate_hz } = data) {
+  const f = new AHRS({ sampleInterval: Math.round(rate_hz), algorithm: "Madgwick" }); // its default beta
   let last = rows[0];
   for (let o = 0; o < rows.length; o += ROW) {
     const dt = rows[o] - last;
@@ -108,6 +113,12 @@ const js = {
   js_madgwick_ahrs_ns: madgwick,
   js_rk4_ns: () => (sink += rk4Integrate(rows, ROW)[0]),
 };
+const walkSamples = {};
+if (walk) {
+  js.wasm_full_batch_walk_ns = wasmBatches("fused", inPlace, walk.rows);
+  js.js_madgwick_ahrs_walk_ns = () => madgwick(walk);
+  walkSamples.wasm_full_batch_walk_ns = walkSamples.js_madgwick_ahrs_walk_ns = walk.samples;
+}
 const r = Object.fromEntries(Object.keys(js).map((k) => [k, Infinity]));
 let native = null;
 if (!values["no-native"]) {
@@ -119,7 +130,7 @@ if (!values["no-native"]) {
 }
 for (const fn of Object.values(js)) fn(); // warm-up: JIT and WASM tiers
 for (let round = 0; round < REPEATS; round++) {
-  for (const [k, fn] of Object.entries(js)) r[k] = Math.min(r[k], once(fn));
+  for (const [k, fn] of Object.entries(js)) r[k] = Math.min(r[k], once(fn, walkSamples[k]));
   if (native) {
     const run = spawnSync(native.bin, [native.file, "2"], { cwd: ROOT, encoding: "utf8" });
     if (run.status !== 0) {
@@ -138,6 +149,7 @@ for (let round = 0; round < REPEATS; round++) {
 const ratio = (a, b) => (Number.isFinite(a) && Number.isFinite(b) && b > 0 ? a / b : null);
 r.ratio_wasm_native = ratio(r.wasm_full_batch_ns, r.native_full_ns);
 r.ratio_wasm_js_madgwick = ratio(r.wasm_full_batch_ns, r.js_madgwick_ahrs_ns);
+r.ratio_wasm_js_madgwick_walk = ratio(r.wasm_full_batch_walk_ns, r.js_madgwick_ahrs_walk_ns);
 r.ratio_wasm_js_rk4 = ratio(r.wasm_gyro_batch_ns, r.js_rk4_ns);
 
 const w = wasmSize();
@@ -168,6 +180,7 @@ console.log(`npm ahrs 1.3.3 Madgwick (IMU), JS          ${ns(r.js_madgwick_ahrs_
 console.log(`plain-JS RK4 gyro integration              ${ns(r.js_rk4_ns)}`);
 console.log(`WASM / native (full)        ${x(r.ratio_wasm_native)}   (target ≤ 1.5×)`);
 console.log(`WASM full / JS Madgwick     ${x(r.ratio_wasm_js_madgwick)}   (target ≤ 0.5×: twice as fast)`);
+if (walk) console.log(`WASM full / Madgwick, walk  ${x(r.ratio_wasm_js_madgwick_walk)}   (core ${ns(r.wasm_full_batch_walk_ns).trim()}, Madgwick ${ns(r.js_madgwick_ahrs_walk_ns).trim()})`);
 console.log(`WASM gyro / plain-JS RK4    ${x(r.ratio_wasm_js_rk4)}   (the core's gyro method also runs rest, sign and step detection)`);
 const kib = (b) => (b === null ? "-" : `${(b / 1024).toFixed(1)} KiB`);
 console.log(`wasm ${kib(r.wasm_bytes)}, gzip ${kib(r.wasm_gzip_bytes)} (budget 60 KiB); app JS gzip ${kib(r.app_js_gzip_bytes)} (budget 200 KiB)`);
