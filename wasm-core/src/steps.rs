@@ -98,6 +98,11 @@ pub struct StepParams {
 }
 
 impl StepParams {
+    /// Least height of a weak peak (see `weak_rel`) when recent step peaks are `typical` high.
+    fn weak_floor(&self, typical: f64) -> f64 {
+        (0.5 * self.min_peak_m_s2).max(self.weak_rel * typical)
+    }
+
     /// Sets one field by its Rust name (e.g. "confirm_steps"), for tuning from JavaScript.
     /// (Messages avoid `format!`: float formatting costs ~20 KiB of WASM.)
     pub fn set(&mut self, name: &str, value: f64) -> Result<(), &'static str> {
@@ -544,7 +549,7 @@ impl StepDetector {
             }
             // A faint peak (below the weak thresholds, above FAINT of them) must also repeat the
             // stride when it is due (see `weak_similarity`).
-            let weak_min = (0.5 * p.min_peak_m_s2).max(p.weak_rel * typical);
+            let weak_min = p.weak_floor(typical);
             let least = if p.weak_similarity > 0.0 { FAINT * weak_min } else { weak_min };
             if y >= least && self.weak.is_none_or(|w| y > w.peak.peak) {
                 let period = self.period();
@@ -581,7 +586,17 @@ impl StepDetector {
         self.period_s
     }
 
-    /// `intervals` changed: the period and the spacing follow.
+    /// The only ways `intervals` change, so that the period and the spacing always follow them.
+    fn push_interval(&mut self, dt: f64) {
+        self.intervals.push(dt);
+        self.intervals_changed();
+    }
+
+    fn clear_intervals(&mut self) {
+        self.intervals.clear();
+        self.intervals_changed();
+    }
+
     fn intervals_changed(&mut self) {
         self.period_s = median(self.intervals.iter().cloned()).unwrap_or(0.5);
         let shortest = self.intervals.iter().cloned().fold(f64::INFINITY, f64::min);
@@ -603,8 +618,7 @@ impl StepDetector {
                     // Filled steps stay out of the period estimate: no feedback.
                     self.emit(Candidate { t: self.last_step_t + 0.5 * dt, ..c });
                 } else if !self.after_weak {
-                    self.intervals.push(dt);
-                    self.intervals_changed();
+                    self.push_interval(dt);
                 }
                 self.emit(c);
                 self.after_weak = false;
@@ -623,11 +637,10 @@ impl StepDetector {
         if self.pending.len() == p.confirm_steps && self.regular() {
             let pending = std::mem::take(&mut self.pending);
             self.in_bout = true;
-            self.intervals.clear();
+            self.clear_intervals();
             for w in pending.windows(2) {
-                self.intervals.push(w[1].t - w[0].t);
+                self.push_interval(w[1].t - w[0].t);
             }
-            self.intervals_changed();
             // Held with the bout's first steps: reported with them, not a step of the rhythm tests.
             if let Some(first) = self.first_step(&pending) {
                 self.held.push(first);
@@ -697,7 +710,7 @@ impl StepDetector {
         let from = (c[0].t - 1.4 * period).max(self.last_step_t + self.bout_spacing_s);
         let (t, y) = self.history.largest_peak(from, c[0].t - FIRST_STEP_MIN * period, self.h)?;
         let typical = median(self.peaks.iter().map(|&(_, y)| y)).unwrap_or(0.0);
-        if y < FAINT * (0.5 * p.min_peak_m_s2).max(p.weak_rel * typical) {
+        if y < FAINT * p.weak_floor(typical) {
             return None;
         }
         let (stride, half) = (c[1].t - t, FAINT_HALF_WINDOW * period);
@@ -738,8 +751,7 @@ impl StepDetector {
         self.held.clear();
         self.in_bout = false;
         self.after_weak = false;
-        self.intervals.clear();
-        self.intervals_changed();
+        self.clear_intervals();
         self.step_down.clear();
         self.step_t.clear();
     }
