@@ -7,6 +7,7 @@ import assert from "node:assert/strict";
 import { existsSync } from "node:fs";
 import { replayLog } from "../tools/replay.js";
 import { evaluate, median } from "../tools/eval.js";
+import { FLAG_LARGE_BIAS } from "../tools/core.js";
 
 const DIR = new URL("../../shared/datasets/tyrex/", import.meta.url).pathname;
 
@@ -24,12 +25,25 @@ const BOUNDS = {
 };
 
 const have = existsSync(DIR);
+const replays = {};
 const results = {};
+
+async function replay(name, method, headingAid = true) {
+  const key = `${name}/${method}/${headingAid}`;
+  replays[key] ??= await replayLog(`${DIR}${name}.jsonl`, { method, headingAid });
+  return replays[key];
+}
 
 async function metrics(name, method, headingAid = true) {
   const key = `${name}/${method}/${headingAid}`;
-  results[key] ??= evaluate(await replayLog(`${DIR}${name}.jsonl`, { method, headingAid }));
+  results[key] ??= evaluate(await replay(name, method, headingAid));
   return results[key];
+}
+
+/** Seconds from the first sample to the first estimate flagged large-bias, or null. */
+function largeBiasAfter(r) {
+  for (let i = 0; i < r.times.length; i++) if (r.estimates[i * r.stride + 7] & FLAG_LARGE_BIAS) return r.times[i] - r.times[0];
+  return null;
 }
 
 for (const [name, [driftBound, inclBound]] of Object.entries(BOUNDS)) {
@@ -56,6 +70,22 @@ test("fused stays within 1 degree of plain integration where the gyro is calibra
     assert.ok(f.driftRmse < g.driftRmse + 1, `${name}: fused ${f.driftRmse.toFixed(2)} vs gyro ${g.driftRmse.toFixed(2)}`);
     assert.ok(f.inclinationRmse < g.inclinationRmse, `${name}: inclination ${f.inclinationRmse} vs ${g.inclinationRmse}`);
   }
+});
+
+// Biased gyros are told apart from calibrated ones only by steady tilt corrections above
+// `large_bias_rate` (0.7 deg/s). Texting-uncal's x/y bias is close to that: a change that weakens
+// tilt corrections can delay its detection from 7 s to 30 s (drift 34 -> 38 deg, which its drift
+// bound alone would let through). Measured: 3.8-7.4 s. Thibaud_iPhone4S_Dist_AR (about 1 deg/s,
+// mostly about the vertical, which tilt cannot see) is never detected, so it is not listed.
+test("biased gyros are detected within 10 s, calibrated ones never", { skip: !have }, async () => {
+  const biased = ["Thibaud_Nexus5_Dist_Texting-uncal", "Thibaud_Nexus5_NoDist_AR-uncal", "Thibaud_Nexus5_NoDist_FrontPocket-uncal", "Thibaud_iPhone5_NoDist_Phoning", "Guillaume_iPhone5_NoDist_Swinging"];
+  const calibrated = ["Thibaud_Nexus5_Dist_Texting", "Thibaud_Nexus5_NoDist_AR", "Thibaud_Nexus5_NoDist_FrontPocket"];
+  for (const name of biased) {
+    const after = largeBiasAfter(await replay(name, "fused"));
+    console.log(`${name}: large bias after ${after?.toFixed(1) ?? "never"} s`);
+    assert.ok(after !== null && after <= 10, `${name}: large bias after ${after ?? "never"} s`);
+  }
+  for (const name of calibrated) assert.equal(largeBiasAfter(await replay(name, "fused")), null, `${name}: flagged large bias`);
 });
 
 test("category medians (printed)", { skip: !have }, async () => {
