@@ -7,7 +7,7 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { existsSync, readdirSync } from "node:fs";
-import { countSteps, summarize, printReport, detectSteps } from "../tools/commands/steps.js";
+import { countSteps, summarize, printReport, detectSteps, parseRates } from "../tools/commands/steps.js";
 
 const dir = new URL("../../shared/datasets/steps/", import.meta.url).pathname;
 const files = existsSync(dir) ? readdirSync(dir).filter((f) => f.endsWith(".jsonl.gz")).sort().map((f) => dir + f) : [];
@@ -49,6 +49,14 @@ test("step counts on the open step recordings, 60 Hz and native", { skip: files.
   }
   assert.ok(s[60].overall.mae <= AT_60.overall, `overall @60: ${s[60].overall.mae.toFixed(2)} % > ${AT_60.overall} %`);
   assert.ok(s[60].positions.hand.mae <= AT_60.hand, `hand @60: ${s[60].positions.hand.mae.toFixed(2)} % > ${AT_60.hand} %`);
+});
+
+test("--rate: both, or a list of rates in Hz and native; anything else is a usage error", () => {
+  assert.deepEqual(parseRates("both"), [60, 0]);
+  assert.deepEqual(parseRates("60"), [60]);
+  assert.deepEqual(parseRates("native"), [0]);
+  assert.deepEqual(parseRates("50,100,native"), [50, 100, 0]);
+  for (const bad of ["5", "60,60", "fast", "", "60,", "2000"]) assert.throws(() => parseRates(bad), /--rate takes/, bad);
 });
 
 test("the detector sees no steps in a still phone and in NaN rows", () => {

@@ -8,7 +8,7 @@ import { readLogFile } from "../logfile.js";
 import { writeMotionRow, ROW } from "../../web/src/frames.js";
 import { UsageError } from "../cli-options.js";
 
-export const usage = "steps <log>... [--rate 60|native|both] [--param name=value]... [--offsets N] [--json]";
+export const usage = "steps <log>... [--rate 60|native|both|<Hz>,...] [--param name=value]... [--offsets N] [--json]";
 
 /** Step between input offsets for --offsets, s: five of them cover the 50 Hz grid's 20 ms. */
 export const OFFSET_STEP_S = 0.004;
@@ -25,8 +25,7 @@ export async function run(args) {
     allowPositionals: true,
   });
   if (positionals.length === 0) throw new UsageError("steps takes one or more logs");
-  const rates = { 60: [60], native: [0], both: [60, 0] }[values.rate];
-  if (!rates) throw new UsageError(`--rate must be 60, native or both (got ${values.rate})`);
+  const rates = parseRates(values.rate);
   const params = {};
   for (const p of values.param) {
     const m = /^(\w+)=(.+)$/.exec(p);
@@ -49,6 +48,15 @@ export async function run(args) {
   if (values.json) console.log(JSON.stringify(rows));
   else printReport(rows, rates, console.log);
   return rows;
+}
+
+/** `--rate`: "both" (60 Hz and native), or a comma list of rates in Hz (10-1000) and "native" → [Hz or 0]. */
+export function parseRates(text) {
+  const rates = text === "both" ? [60, 0] : text.split(",").map((r) => (r === "native" ? 0 : /^\d+(\.\d+)?$/.test(r) ? Number(r) : NaN));
+  if (!rates.length || rates.some((hz) => hz !== 0 && !(hz >= 10 && hz <= 1000)) || new Set(rates).size !== rates.length) {
+    throw new UsageError(`--rate takes both, or a comma list of rates in Hz (10-1000) and native (got ${text})`);
+  }
+  return rates;
 }
 
 /** Motion rows of a log (accelerometer only matters here), its header and its true steps. */
