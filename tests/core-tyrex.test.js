@@ -8,6 +8,7 @@ import { existsSync } from "node:fs";
 import { replayLog } from "../tools/replay.js";
 import { evaluate, median } from "../tools/eval.js";
 import { FLAG_LARGE_BIAS } from "../tools/core.js";
+import { headingOfTravel } from "../wasm-core/pkg/panowalk_core.js";
 
 const DIR = new URL("../../shared/datasets/tyrex/", import.meta.url).pathname;
 
@@ -86,6 +87,41 @@ test("biased gyros are detected within 10 s, calibrated ones never", { skip: !ha
     assert.ok(after !== null && after <= 10, `${name}: large bias after ${after ?? "never"} s`);
   }
   for (const name of calibrated) assert.equal(largeBiasAfter(await replay(name, "fused")), null, `${name}: flagged large bias`);
+});
+
+/**
+ * The heading of travel the detector gave each step against the same rule on the motion-capture
+ * attitude at the step's time, after the best constant offset (both frames' headings are
+ * arbitrary): sorted absolute differences, degrees.
+ */
+function stepHeadingErrors(r) {
+  const wrap = (d) => ((((d + 180) % 360) + 360) % 360) - 180;
+  const truth = new Map(r.truth.map((x) => [x.t.toFixed(4), x.q]));
+  const d = [];
+  for (const s of r.detected) {
+    const i = r.times.findIndex((t) => t >= s.t);
+    const q = i >= 0 && truth.get(r.times[i].toFixed(4));
+    const h = q && headingOfTravel(...q);
+    if (s.heading !== null && Number.isFinite(h)) d.push(wrap(s.heading - h));
+  }
+  const spread = (c) => d.map((x) => Math.abs(wrap(x - c))).sort((a, b) => a - b);
+  const median = (e) => e[e.length >> 1];
+  return d.map(spread).reduce((best, e) => (!best || median(e) < median(best) ? e : best), null) ?? [];
+}
+
+// What the tour's switching rule sees on real walks: calibrated gyros measured median 0.7-1.2 deg,
+// 90th percentile 2.3-3.5 (raw and uncalibrated ones, printed: medians 1.5-10, swinging arm 6.8).
+// The AR trials give no steps (docs/STEPS.md, "Viewer pose").
+test("the heading of travel at each step agrees with the motion capture's", { skip: !have }, async () => {
+  for (const name of Object.keys(BOUNDS)) {
+    const e = stepHeadingErrors(await replay(name, "fused"));
+    const at = (p) => e[Math.min(e.length - 1, Math.floor(p * e.length))];
+    console.log(`${name}: ${e.length} steps, heading of travel off by median ${at(0.5)?.toFixed(1) ?? "-"}, 90 % ${at(0.9)?.toFixed(1) ?? "-"} deg`);
+    if (name.startsWith("Thibaud_Nexus5") && !name.endsWith("-uncal") && !name.includes("_AR")) {
+      assert.ok(e.length > 60, `${name}: ${e.length} steps scored`);
+      assert.ok(at(0.5) <= 2 && at(0.9) <= 6, `${name}: median ${at(0.5)}, 90 % ${at(0.9)}`);
+    }
+  }
 });
 
 test("category medians (printed)", { skip: !have }, async () => {
