@@ -7,7 +7,7 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { existsSync, readdirSync } from "node:fs";
-import { countSteps, summarize, printReport, detectSteps, parseRates } from "../tools/commands/steps.js";
+import { countSteps, summarize, printReport, detectSteps, parseRates, stretchTime } from "../tools/commands/steps.js";
 
 const dir = new URL("../../shared/datasets/steps/", import.meta.url).pathname;
 const files = existsSync(dir) ? readdirSync(dir).filter((f) => f.endsWith(".jsonl.gz")).sort().map((f) => dir + f) : [];
@@ -57,6 +57,15 @@ test("--rate: both, or a list of rates in Hz and native; anything else is a usag
   assert.deepEqual(parseRates("native"), [0]);
   assert.deepEqual(parseRates("50,100,native"), [50, 100, 0]);
   for (const bad of ["5", "60,60", "fast", "", "60,", "2000"]) assert.throws(() => parseRates(bad), /--rate takes/, bad);
+});
+
+test("--stretch plays a log slower, its truth with it", () => {
+  const log = { t: Float64Array.from([0, 0.5, 1]), a: new Float64Array(9), truth: [0.2, 0.8], trueCount: 2 };
+  const slow = stretchTime(log, 1.5);
+  assert.deepEqual([...slow.t], [0, 0.75, 1.5]);
+  assert.deepEqual(slow.truth.map((x) => +x.toFixed(9)), [0.3, 1.2]);
+  assert.equal(slow.trueCount, 2);
+  assert.equal(stretchTime(log, 1), log);
 });
 
 test("the detector sees no steps in a still phone and in NaN rows", () => {

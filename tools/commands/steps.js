@@ -8,7 +8,7 @@ import { readLogFile } from "../logfile.js";
 import { writeMotionRow, ROW } from "../../web/src/frames.js";
 import { UsageError } from "../cli-options.js";
 
-export const usage = "steps <log>... [--rate 60|native|both|<Hz>,...] [--param name=value]... [--offsets N] [--json]";
+export const usage = "steps <log>... [--rate 60|native|both|<Hz>,...] [--param name=value]... [--offsets N] [--stretch K] [--json]";
 
 /** Step between input offsets for --offsets, s: five of them cover the 50 Hz grid's 20 ms. */
 export const OFFSET_STEP_S = 0.004;
@@ -20,6 +20,7 @@ export async function run(args) {
       rate: { type: "string", default: "both" },
       param: { type: "string", multiple: true, default: [] },
       offsets: { type: "string", default: "1" },
+      stretch: { type: "string", default: "1" },
       json: { type: "boolean", default: false },
     },
     allowPositionals: true,
@@ -35,6 +36,8 @@ export async function run(args) {
   const n = Number(values.offsets);
   if (!Number.isInteger(n) || n < 1 || n > 50) throw new UsageError(`--offsets takes a whole number 1-50 (got ${values.offsets})`);
   const offsets = Array.from({ length: n }, (_, k) => k * OFFSET_STEP_S);
+  const stretch = Number(values.stretch);
+  if (!(stretch >= 0.5 && stretch <= 2)) throw new UsageError(`--stretch takes a time factor 0.5-2 (got ${values.stretch})`);
   const probe = new MotionCore("gyro");
   try {
     for (const [k, v] of Object.entries(params)) probe.setStepParam(k, v);
@@ -44,7 +47,7 @@ export async function run(args) {
     probe.free();
   }
   const rows = [];
-  for (const file of positionals) rows.push(await countSteps(file, { rates, params, offsets }));
+  for (const file of positionals) rows.push(await countSteps(file, { rates, params, offsets, stretch }));
   if (values.json) console.log(JSON.stringify(rows));
   else printReport(rows, rates, console.log);
   return rows;
@@ -85,6 +88,12 @@ export function dropStart(log, offset_s) {
   let i = 0;
   while (i < log.t.length && log.t[i] < log.t[0] + offset_s) i++;
   return { ...log, t: log.t.subarray(i), a: log.a.subarray(3 * i) };
+}
+
+/** The log played `k` times slower (k > 1: a slower walk with the same steps; its truth too). */
+export function stretchTime(log, k) {
+  if (k === 1) return log;
+  return { ...log, t: log.t.map((t) => t * k), truth: log.truth.map((t) => t * k) };
 }
 
 /** Core input rows at `hz` (the latest sample at each tick, stamped with the tick), or native when 0. */
@@ -133,8 +142,9 @@ export function detectSteps(rows, params = {}) {
  * median, i.e. a step the foot switches missed) describe the truth's own noise; they are reported,
  * never used to score.
  */
-export async function countSteps(file, { rates = [60, 0], params = {}, offsets = [0] } = {}) {
-  const log = await readStepLog(file);
+export async function countSteps(file, { rates = [60, 0], params = {}, offsets = [0], stretch = 1 } = {}) {
+  const recorded = await readStepLog(file);
+  const log = stretchTime(recorded, stretch);
   const truth = log.trueCount;
   const first = log.truth[0] ?? -Infinity;
   const last = log.truth.at(-1) ?? Infinity;
@@ -158,7 +168,7 @@ export async function countSteps(file, { rates = [60, 0], params = {}, offsets =
     }
     return o;
   });
-  const iv = log.truth.slice(1).map((s, i) => s - log.truth[i]);
+  const iv = recorded.truth.slice(1).map((s, i) => s - recorded.truth[i]);
   return {
     file,
     position: log.header?.position ?? log.header?.motionType ?? "unknown",
