@@ -24,6 +24,9 @@ test("dropStart drops the samples before t0 + offset and nothing else", () => {
 // Mean over 5 offsets (0-16 ms) of the mean absolute count error, %; measured 60 Hz / native in
 // the comments (docs/STEPS.md), bounds with a margin.
 const MEAN_BOUND = { overall: 1.1, hand: 0.6 }; // 1.057 / 1.043, 0.529 / 0.551 (1.091 / 1.075, 0.526 / 0.548 before the walk's first step; 1.113 / 1.095 before the start, peak-time and held-step changes)
+// Against the truth without its same-foot bounces (tools/truth-bounces.js), the issue's targets
+// (1.0 and 0.5 %): measured 0.665 / 0.641 and 0.409 / 0.431.
+const WITHOUT_BOUNCES = { overall: 0.75, hand: 0.5 };
 const WORST_OFFSET = 1.15; // overall at any one offset; worst 1.079 (60 Hz, 16 ms; 1.115 before the walk's first step, 1.15 before the start changes, 1.52 before short_ratio)
 
 test("step counts hold when the input starts a few ms later", { skip: files.length === 0 && `no data set at ${dir}` }, async () => {
@@ -37,6 +40,10 @@ test("step counts hold when the input starts a few ms later", { skip: files.leng
     console.log(`# mean @${key}: overall ${m.overall.toFixed(3)} %, hand ${m.hand.toFixed(3)} %`);
     assert.ok(m.overall <= MEAN_BOUND.overall, `overall @${key}, mean over offsets: ${m.overall.toFixed(2)} % > ${MEAN_BOUND.overall} %`);
     assert.ok(m.hand <= MEAN_BOUND.hand, `hand @${key}, mean over offsets: ${m.hand.toFixed(2)} % > ${MEAN_BOUND.hand} %`);
+    const wb = m.withoutBounces;
+    console.log(`# mean @${key}, against the truth without its bounces (${wb.n} files): overall ${wb.mae.toFixed(3)} %, hand ${wb.hand.toFixed(3)} %`);
+    assert.equal(wb.n, 48, "every recording's bounces are known");
+    assert.ok(wb.mae <= WITHOUT_BOUNCES.overall && wb.hand <= WITHOUT_BOUNCES.hand, `@${key} without bounces: ${wb.mae.toFixed(3)} / ${wb.hand.toFixed(3)} %`);
     for (const o of s.offsets) assert.ok(o[key].overall <= WORST_OFFSET, `overall @${key}, ${o.offset * 1000} ms: ${o[key].overall.toFixed(2)} %`);
   }
   // Offset 0 is the ordinary count.

@@ -8,6 +8,7 @@ import { test } from "node:test";
 import assert from "node:assert/strict";
 import { existsSync, readdirSync } from "node:fs";
 import { countSteps, summarize, printReport, detectSteps, parseRates, stretchTime } from "../tools/commands/steps.js";
+import { truthBounces } from "../tools/truth-bounces.js";
 
 const dir = new URL("../../shared/datasets/steps/", import.meta.url).pathname;
 const files = existsSync(dir) ? readdirSync(dir).filter((f) => f.endsWith(".jsonl.gz")).sort().map((f) => dir + f) : [];
@@ -66,6 +67,14 @@ test("--stretch plays a log slower, its truth with it", () => {
   assert.deepEqual(slow.truth.map((x) => +x.toFixed(9)), [0.3, 1.2]);
   assert.equal(slow.trueCount, 2);
   assert.equal(stretchTime(log, 1), log);
+});
+
+test("the truth's same-foot bounces are known for the data set's recordings, by the header's source", () => {
+  const header = (name) => ({ source: `Oxford Step Counter DataSet, optimisation/data/${name} (github.com/Oxford-step-counter/DataSet)` });
+  assert.equal(truthBounces(header("Pixel_Jamie_Hard_SwingingArm_1")), 19);
+  assert.equal(truthBounces(header("Nexus_Jamie_Hard_InHand_1")), 0);
+  assert.equal(truthBounces({ source: "simulated walk" }), null);
+  assert.equal(truthBounces(null), null);
 });
 
 test("the detector sees no steps in a still phone and in NaN rows", () => {

@@ -7,6 +7,7 @@ import { MotionCore } from "../core.js";
 import { readLogFile } from "../logfile.js";
 import { writeMotionRow, ROW } from "../../web/src/frames.js";
 import { UsageError } from "../cli-options.js";
+import { truthBounces } from "../truth-bounces.js";
 
 export const usage = "steps <log>... [--rate 60|native|both|<Hz>,...] [--param name=value]... [--offsets N] [--stretch K] [--json]";
 
@@ -136,9 +137,10 @@ export function detectSteps(rows, params = {}) {
 }
 
 /**
- * Per-file result: {file, position, subject, truth, flicker, gaps, byRate: {60|native: {detected, errorPct,
+ * Per-file result: {file, position, subject, truth, bounces, flicker, gaps, byRate: {60|native: {detected, errorPct,
  * outside}}, byOffset: [{offset, 60|native: {detected, errorPct}}] (one per `offsets`, the first 0)}.
- * `flicker` (true-step intervals under 0.3 s) and `gaps` (intervals of 1.7-2.5 times the
+ * `bounces` (a foot's switch pressing twice within 0.4 s, tools/truth-bounces.js; null when not
+ * known), `flicker` (true-step intervals under 0.3 s) and `gaps` (intervals of 1.7-2.5 times the
  * median, i.e. a step the foot switches missed) describe the truth's own noise; they are reported,
  * never used to score.
  */
@@ -175,6 +177,7 @@ export async function countSteps(file, { rates = [60, 0], params = {}, offsets =
     subject: log.header?.subject ?? null,
     duration: log.t.length ? log.t[log.t.length - 1] - log.t[0] : 0,
     truth,
+    bounces: truthBounces(recorded.header),
     flicker: iv.filter((d) => d < 0.3).length,
     gaps: iv.filter((d) => d >= 1.7 * medianOf(iv) && d <= 2.5 * medianOf(iv)).length,
     attribution: log.header?.attribution ? `${log.header.attribution} Licence: ${log.header.license ?? "see the data set"}.` : null,
@@ -191,9 +194,9 @@ const mean = (xs) => (xs.length ? xs.reduce((s, x) => s + x, 0) / xs.length : Na
 
 /**
  * Mean absolute count error (%) per position, per subject and overall, per rate:
- * {rate: {positions: {position: {n, mae}}, subjects: {...}, overall, corrected, outsidePerFile}}.
- * `corrected` scores against truth − flicker + gaps (the truth's own noise taken out, a heuristic):
- * for judging the errors only.
+ * {rate: {positions: {position: {n, mae}}, subjects: {...}, overall, withoutBounces: {n, mae,
+ * hand}, outsidePerFile}}. `withoutBounces` scores the files whose bounces are known against their
+ * truth without them: for judging the errors only.
  */
 export function summarize(rows, rates = [60, 0]) {
   const out = {};
@@ -209,18 +212,24 @@ export function summarize(rows, rates = [60, 0]) {
       positions: groups(scored, key, "position"),
       subjects: groups(scored, key, "subject"),
       overall: { n: scored.length, mae: mean(scored.map((r) => Math.abs(r.byRate[key].errorPct))) },
-      corrected: { n: scored.length, mae: mean(scored.map((r) => {
-        const t = r.truth - r.flicker + r.gaps;
-        return (Math.abs(r.byRate[key].detected - t) / t) * 100;
-      })) },
+      withoutBounces: withoutBounces(scored, (r) => r.byRate[key].detected),
       outsidePerFile: mean(scored.map((r) => r.byRate[key].outside ?? 0)),
     };
   }
   return out;
 }
 
+/** Mean absolute count error (%) against the truth without its bounces, overall and in the hand,
+ * over the rows whose bounces are known; `detected(row)` is the count to score. */
+function withoutBounces(rows, detected) {
+  const known = rows.filter((r) => r.bounces !== null && r.bounces !== undefined);
+  const err = (rs) => mean(rs.map((r) => (Math.abs(detected(r) - (r.truth - r.bounces)) / (r.truth - r.bounces)) * 100));
+  return { n: known.length, mae: err(known), hand: err(known.filter((r) => r.position === "hand")) };
+}
+
 /** Per offset and rate, the mean absolute count error overall and in the hand (%), and their means
- * over the offsets: {offsets: [{offset, 60|native: {overall, hand}}], mean: {60|native: {overall, hand}}}. */
+ * over the offsets: {offsets: [{offset, 60|native: {overall, hand, withoutBounces}}], mean:
+ * {60|native: {overall, hand, withoutBounces: {n, mae, hand}}}}. */
 export function summarizeOffsets(rows, rates = [60, 0]) {
   const scored = rows.filter((r) => r.truth);
   const hand = (r) => r.position === "hand";
@@ -229,14 +238,19 @@ export function summarizeOffsets(rows, rates = [60, 0]) {
     for (const hz of rates) {
       const k = hz || "native";
       const err = (rs) => mean(rs.map((r) => Math.abs(r.byOffset[i][k].errorPct)));
-      o[k] = { overall: err(scored), hand: err(scored.filter(hand)) };
+      o[k] = { overall: err(scored), hand: err(scored.filter(hand)), withoutBounces: withoutBounces(scored, (r) => r.byOffset[i][k].detected) };
     }
     return o;
   });
   const m = {};
   for (const hz of rates) {
     const k = hz || "native";
-    m[k] = { overall: mean(perOffset.map((o) => o[k].overall)), hand: mean(perOffset.map((o) => o[k].hand)) };
+    const wb = perOffset.map((o) => o[k].withoutBounces);
+    m[k] = {
+      overall: mean(perOffset.map((o) => o[k].overall)),
+      hand: mean(perOffset.map((o) => o[k].hand)),
+      withoutBounces: { n: wb[0]?.n ?? 0, mae: mean(wb.map((w) => w.mae)), hand: mean(wb.map((w) => w.hand)) },
+    };
   }
   return { offsets: perOffset, mean: m };
 }
@@ -244,10 +258,10 @@ export function summarizeOffsets(rows, rates = [60, 0]) {
 export function printReport(rows, rates, print = console.log) {
   const keys = rates.map((hz) => hz || "native");
   const f = (x, d = 2) => (Number.isFinite(x) ? x.toFixed(d) : "-");
-  print(`${"file".padEnd(42)} ${"position".padEnd(18)} ${"true".padStart(5)} ${keys.map((k) => `${`det@${k}`.padStart(10)} ${"err%".padStart(6)}`).join(" ")}  flicker gaps`);
+  print(`${"file".padEnd(42)} ${"position".padEnd(18)} ${"true".padStart(5)} ${keys.map((k) => `${`det@${k}`.padStart(10)} ${"err%".padStart(6)}`).join(" ")}  bounces flicker gaps`);
   for (const r of rows) {
     const cells = keys.map((k) => `${String(r.byRate[k].detected).padStart(10)} ${f(r.byRate[k].errorPct).padStart(6)}`).join(" ");
-    print(`${basename(r.file).padEnd(42)} ${r.position.padEnd(18)} ${String(r.truth ?? "-").padStart(5)} ${cells}  ${String(r.flicker).padStart(7)} ${String(r.gaps).padStart(4)}`);
+    print(`${basename(r.file).padEnd(42)} ${r.position.padEnd(18)} ${String(r.truth ?? "-").padStart(5)} ${cells}  ${String(r.bounces ?? "-").padStart(7)} ${String(r.flicker).padStart(7)} ${String(r.gaps).padStart(4)}`);
   }
   const s = summarize(rows, rates);
   print("\nmean absolute count error, % (files)");
@@ -259,15 +273,18 @@ export function printReport(rows, rates, print = console.log) {
     print("  by subject (a split: parameters chosen on one walker should hold for the others)");
     for (const p of subjects) print(`    ${p.padEnd(18)} ${keys.map((k) => `${k}: ${f(s[k].subjects[p]?.mae)}`.padEnd(16)).join(" ")} (${s[keys[0]].subjects[p]?.n ?? 0})`);
   }
-  print(`  against truth - flicker + gaps (for judging only): ${keys.map((k) => `${k}: ${f(s[k].corrected.mae)}`).join(", ")}`);
+  const wb = s[keys[0]].withoutBounces;
+  if (wb.n) print(`  against the truth without its same-foot bounces (${wb.n} files; for judging only), overall / hand: ${keys.map((k) => `${k}: ${f(s[k].withoutBounces.mae)} / ${f(s[k].withoutBounces.hand)}`).join(", ")}`);
   print(`  steps outside the true walking span, per file: ${keys.map((k) => `${k}: ${f(s[k].outsidePerFile, 1)}`).join(", ")}`);
-  print("  truth noise: flicker = true-step intervals under 0.3 s (a step counted twice), gaps = intervals of 1.7-2.5 median");
-  print("  (a step the foot switches missed); shown for judging the errors, not used in them");
+  print("  truth noise: bounces = a foot's switch pressing twice within 0.4 s (counted per foot from the data set's own files,");
+  print("  tools/truth-bounces.js), flicker = true-step intervals under 0.3 s, gaps = intervals of 1.7-2.5 median (a step the");
+  print("  foot switches missed); shown for judging the errors, not used in them");
   if ((rows[0]?.byOffset?.length ?? 0) > 1) {
     const o = summarizeOffsets(rows, rates);
     print("\nthe same, the input started later by each offset (where the grid and the 60 Hz ticks fall), overall / hand");
     for (const x of o.offsets) print(`  ${`${(x.offset * 1000).toFixed(0)} ms`.padEnd(20)} ${keys.map((k) => `${k}: ${f(x[k].overall)} / ${f(x[k].hand)}`.padEnd(24)).join(" ")}`);
     print(`  ${"mean".padEnd(20)} ${keys.map((k) => `${k}: ${f(o.mean[k].overall)} / ${f(o.mean[k].hand)}`.padEnd(24)).join(" ")}`);
+    if (o.mean[keys[0]].withoutBounces.n) print(`  ${"mean, no bounces".padEnd(20)} ${keys.map((k) => `${k}: ${f(o.mean[k].withoutBounces.mae)} / ${f(o.mean[k].withoutBounces.hand)}`.padEnd(24)).join(" ")}`);
   }
   const attributions = [...new Set(rows.map((r) => r.attribution).filter(Boolean))];
   if (attributions.length) print(`\nData: ${attributions.join("\n      ")}\n      (converted to DeviceMotion logs: see each file's header, "changes")`);
