@@ -2,12 +2,13 @@
 // CC BY 4.0, see tests/steps.test.js): a step is every 0→1 transition of either foot switch, and a
 // bounce is one that comes less than 0.4 s after the same foot's previous one (a foot's own steps
 // are a stride apart; these are the switch losing contact for a sample or two, 0.18-0.39 s).
-// The converted logs do not say which foot a step was, so these were counted from the data set's
-// own optimisation/data/<file>/stepcounter.csv (timestamp ns, right, left), every file's step total
-// checked against its `true_steps`:
-//   awk -F, 'NR>1{for(f=2;f<=3;f++)if($f==1&&p[f]==0){n++;if(f in last&&$1-last[f]<4e8)b++;last[f]=$1}}{p[2]=$2;p[3]=$3}END{print n+0, b+0}' stepcounter.csv
-// Files of the data set not listed have none. For judging the detector's errors only (docs/STEPS.md); scores use
-// the truth as it is.
+// The converted logs do not say which foot a step was, so these were counted by reading the data
+// set's own optimisation/data/<file>/stepcounter.csv (timestamp ns, right, left; not in ../shared),
+// every file's step total checked against its `true_steps`. The same count, as a one-liner:
+//   awk -F, 'NR>1{for(f=2;f<=3;f++)if($f==1&&p[f]==0){n++;if(f in last&&$1-last[f]<4e8)b++;
+//     last[f]=$1}}{p[2]=$2;p[3]=$3}END{print n+0, b+0}' stepcounter.csv     (steps, bounces)
+// Files of the data set not listed have none. For judging the detector's errors only
+// (docs/STEPS.md); scores use the truth as it is.
 
 const BOUNCES = {
   Pixel_Jamie_Hard_Armband_1: 11,
