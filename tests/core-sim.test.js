@@ -9,7 +9,7 @@ import { join } from "node:path";
 import { writeSimulation } from "../tools/simulate/index.js";
 import { replayLog } from "../tools/replay.js";
 import { evaluate } from "../tools/eval.js";
-import { FLAG_REST } from "../tools/core.js";
+import { FLAG_REST, FLAGS_COLUMN } from "../tools/core.js";
 import { Quaternion } from "three";
 
 const DEG = Math.PI / 180;
@@ -81,7 +81,7 @@ test("look-around (2 min, android and iOS): no rest flag while turning, attitude
     for (let i = 0; i < r.times.length; i++) {
       if (rate.get(r.times[i]) < 10) continue;
       moving++;
-      if (r.estimates[i * r.stride + 7] & FLAG_REST) restWhileMoving++;
+      if (r.estimates[i * r.stride + FLAGS_COLUMN] & FLAG_REST) restWhileMoving++;
     }
     const e = evaluate(r);
     console.log(`look-around ${flavour}: rest while turning > 10 deg/s ${restWhileMoving}/${moving}; fused drift rmse ${e.driftRmse.toFixed(2)}°, max ${e.driftMax.toFixed(2)}°, inclination rmse ${e.inclinationRmse.toFixed(2)}°`);
@@ -128,7 +128,7 @@ test("a constant-rate turn about the vertical is not rest, and seed/fused follow
     let rest = 0;
     for (let i = 0; i < r.times.length; i++) {
       const t = r.times[i] - sim.t0_s;
-      if (sim.turns.some((x) => t > x.start_s + 0.5 && t < x.end_s - 0.5) && r.estimates[i * r.stride + 7] & FLAG_REST) rest++;
+      if (sim.turns.some((x) => t > x.start_s + 0.5 && t < x.end_s - 0.5) && r.estimates[i * r.stride + FLAGS_COLUMN] & FLAG_REST) rest++;
     }
     const e = evaluate(r);
     console.log(`turn z 2 × 720° at 90 deg/s, ${method}: ${rest} samples at rest while turning, drift max ${e.driftMax.toFixed(1)}°`);

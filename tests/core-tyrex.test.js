@@ -7,7 +7,8 @@ import assert from "node:assert/strict";
 import { existsSync } from "node:fs";
 import { replayLog } from "../tools/replay.js";
 import { evaluate, median } from "../tools/eval.js";
-import { FLAG_LARGE_BIAS } from "../tools/core.js";
+import { FLAG_LARGE_BIAS, FLAGS_COLUMN } from "../tools/core.js";
+import { wrap180 } from "../web/src/tour.js";
 import { headingOfTravel } from "../wasm-core/pkg/panowalk_core.js";
 
 const DIR = new URL("../../shared/datasets/tyrex/", import.meta.url).pathname;
@@ -43,7 +44,7 @@ async function metrics(name, method, headingAid = true) {
 
 /** Seconds from the first sample to the first estimate flagged large-bias, or null. */
 function largeBiasAfter(r) {
-  for (let i = 0; i < r.times.length; i++) if (r.estimates[i * r.stride + 7] & FLAG_LARGE_BIAS) return r.times[i] - r.times[0];
+  for (let i = 0; i < r.times.length; i++) if (r.estimates[i * r.stride + FLAGS_COLUMN] & FLAG_LARGE_BIAS) return r.times[i] - r.times[0];
   return null;
 }
 
@@ -95,22 +96,20 @@ test("biased gyros are detected within 10 s, calibrated ones never", { skip: !ha
  * arbitrary): sorted absolute differences, degrees.
  */
 function stepHeadingErrors(r) {
-  const wrap = (d) => ((((d + 180) % 360) + 360) % 360) - 180;
   const truth = new Map(r.truth.map((x) => [x.t.toFixed(4), x.q]));
   const d = [];
   for (const s of r.detected) {
     const i = r.times.findIndex((t) => t >= s.t);
     const q = i >= 0 && truth.get(r.times[i].toFixed(4));
     const h = q && headingOfTravel(...q);
-    if (s.heading !== null && Number.isFinite(h)) d.push(wrap(s.heading - h));
+    if (s.heading !== null && Number.isFinite(h)) d.push(wrap180(s.heading - h));
   }
-  const spread = (c) => d.map((x) => Math.abs(wrap(x - c))).sort((a, b) => a - b);
-  const median = (e) => e[e.length >> 1];
+  const spread = (c) => d.map((x) => Math.abs(wrap180(x - c))).sort((a, b) => a - b);
   return d.map(spread).reduce((best, e) => (!best || median(e) < median(best) ? e : best), null) ?? [];
 }
 
 // What the tour's switching rule sees on real walks: calibrated gyros measured median 0.7-1.2 deg,
-// 90th percentile 2.3-3.5 (raw and uncalibrated ones, printed: medians 1.5-10, swinging arm 6.8).
+// 90th percentile 2.3-3.5 (raw and uncalibrated ones, printed: medians 1.5-10, swinging arm 6.9).
 // The AR trials give no steps (docs/STEPS.md, "Viewer pose").
 test("the heading of travel at each step agrees with the motion capture's", { skip: !have }, async () => {
   for (const name of Object.keys(BOUNDS)) {

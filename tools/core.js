@@ -14,6 +14,8 @@ export const FLAG_REST = 1;
 export const FLAG_ACCEL_TRUSTED = 2;
 export const FLAG_INITIALIZED = 4;
 export const FLAG_LARGE_BIAS = 8;
+/** Column of the flags (FLAG_* bits) in each estimate. */
+export const FLAGS_COLUMN = 7;
 /** Column of the running step count in each estimate. */
 export const STEPS_COLUMN = 8;
 export { MotionCore };

@@ -4,7 +4,7 @@
 import { createWriteStream, readFileSync } from "node:fs";
 import { replayLog, navigate } from "../replay.js";
 import { parseArgs } from "node:util";
-import { FLAG_REST } from "../core.js";
+import { FLAG_REST, FLAGS_COLUMN } from "../core.js";
 import { CORE_OPTIONS, coreOptions, UsageError } from "../cli-options.js";
 import { parseTour, TourNavigator } from "../../web/src/tour.js";
 import { LogError } from "../../web/src/log.js";
@@ -54,7 +54,7 @@ export async function replayCommand(file, { method, headingAid, accelSign, out, 
       t: times[i],
       q: [round(e[o], 9), round(e[o + 1], 9), round(e[o + 2], 9), round(e[o + 3], 9)],
       bias: [round(e[o + 4], 7), round(e[o + 5], 7), round(e[o + 6], 7)],
-      rest: (e[o + 7] & FLAG_REST) !== 0,
+      rest: (e[o + FLAGS_COLUMN] & FLAG_REST) !== 0,
     });
     for (; si < r.detected.length && r.detected[si].row === i; si++) {
       const s = r.detected[si];
