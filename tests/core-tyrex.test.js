@@ -30,16 +30,14 @@ const have = existsSync(DIR);
 const replays = {};
 const results = {};
 
+const keyOf = (name, method, headingAid) => `${name}/${method}/${headingAid}`;
+
 async function replay(name, method, headingAid = true) {
-  const key = `${name}/${method}/${headingAid}`;
-  replays[key] ??= await replayLog(`${DIR}${name}.jsonl`, { method, headingAid });
-  return replays[key];
+  return (replays[keyOf(name, method, headingAid)] ??= await replayLog(`${DIR}${name}.jsonl`, { method, headingAid }));
 }
 
 async function metrics(name, method, headingAid = true) {
-  const key = `${name}/${method}/${headingAid}`;
-  results[key] ??= evaluate(await replay(name, method, headingAid));
-  return results[key];
+  return (results[keyOf(name, method, headingAid)] ??= evaluate(await replay(name, method, headingAid)));
 }
 
 /** Seconds from the first sample to the first estimate flagged large-bias, or null. */

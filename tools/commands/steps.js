@@ -171,6 +171,7 @@ export async function countSteps(file, { rates = [60, 0], params = {}, offsets =
     return o;
   });
   const iv = recorded.truth.slice(1).map((s, i) => s - recorded.truth[i]);
+  const typical = medianOf(iv);
   return {
     file,
     position: log.header?.position ?? log.header?.motionType ?? "unknown",
@@ -179,7 +180,7 @@ export async function countSteps(file, { rates = [60, 0], params = {}, offsets =
     truth,
     bounces: truthBounces(recorded.header),
     flicker: iv.filter((d) => d < 0.3).length,
-    gaps: iv.filter((d) => d >= 1.7 * medianOf(iv) && d <= 2.5 * medianOf(iv)).length,
+    gaps: iv.filter((d) => d >= 1.7 * typical && d <= 2.5 * typical).length,
     attribution: log.header?.attribution ? `${log.header.attribution} Licence: ${log.header.license ?? "see the data set"}.` : null,
     byRate,
     byOffset,
