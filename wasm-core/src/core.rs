@@ -4,7 +4,7 @@
 use crate::bias::{SeedBias, StaticOffset};
 use crate::frames::AccelSign;
 use crate::fused::FusedFilter;
-use crate::integration::Rk4Stepper;
+use crate::integration::{rotation, Rk4Stepper};
 use crate::layout::{EstimateFlag, EstimateRow, INPUT_STRIDE, OUTPUT_STRIDE};
 use crate::params::{Method, Params};
 use crate::rest::{RestDetector, StillDelay};
@@ -288,7 +288,11 @@ impl MotionCore {
             self.init_sum = Vector3::zeros();
             shown = self.stepper.provisional(&self.q, &bias);
         }
-        self.publish(&shown, &bias, rest);
+        let lead = match gyro {
+            Some(g) if dt > 0.0 && dt <= self.params.max_gap_s => shown * rotation(&((g - bias) * (self.params.lead * dt))),
+            _ => shown,
+        };
+        self.publish(&lead, &bias, rest);
         self.detect_steps(t, accel.as_ref(), &shown);
         &self.latest
     }
@@ -467,6 +471,21 @@ mod tests {
         assert_eq!(out.len(), OUTPUT_STRIDE);
         assert_eq!(core.counters().ignored, 1);
         assert_eq!(out[EstimateRow::Qw as usize], 1.0);
+    }
+
+    #[test]
+    fn the_published_attitude_leads_by_a_fraction_of_the_last_interval() {
+        let run = |lead: f64| {
+            let mut core = MotionCore::new(Params { lead, ..Params::with_method(Method::Gyro) });
+            for k in 0..61 {
+                core.push(&MotionSample::from_row(&[k as f64 / 60.0, 0.0, 0.0, 1.0, 0.0, 0.0, 9.81]));
+            }
+            core.estimate().q
+        };
+        let (plain, led) = (run(0.0), run(0.25));
+        let ahead = plain.inverse() * led;
+        assert!((ahead.angle() - 0.25 / 60.0).abs() < 1e-9, "lead {}", ahead.angle());
+        assert!(ahead.axis().is_some_and(|a| a.z > 0.999), "about +z, the way it turns");
     }
 
     #[test]

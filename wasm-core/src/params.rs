@@ -59,6 +59,12 @@ pub struct Params {
     /// Gyro samples reach the bias estimators this late, and count as still only if the phone
     /// stayed still that long after them, s. Default 0.3.
     pub rest_lag_s: f64,
+    /// The published attitude is carried forward by this fraction of the last gyro interval at
+    /// the last rate. Data sets differ in what a sample's time means: TyrEx's are means over a
+    /// window centred on the stamp (no lead is right), BROAD's over the interval ending at it and
+    /// Chrome's readings are up to one period older than their dispatch stamp (half an interval
+    /// is right). A quarter halves the worse of the two errors. Default 0.25 (docs/FUSED-NOTES.md).
+    pub lead: f64,
     pub rest: RestParams,
     pub seed: SeedParams,
     pub fused: FusedParams,
@@ -76,6 +82,7 @@ impl Default for Params {
             static_window_s: 2.0,
             accel_sign: 0.0,
             rest_lag_s: 0.3,
+            lead: 0.25,
             rest: RestParams::default(),
             seed: SeedParams::default(),
             fused: FusedParams::default(),
