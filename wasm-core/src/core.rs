@@ -7,6 +7,7 @@ use crate::fused::FusedFilter;
 use crate::integration::{rotation, Rk4Stepper};
 use crate::layout::{EstimateFlag, EstimateRow, INPUT_STRIDE, OUTPUT_STRIDE};
 use crate::params::{Method, Params};
+use crate::platform_rate::{PlatformRate, PlatformRateParams};
 use crate::rest::{RestDetector, StillDelay};
 use crate::sample::{all_finite, MotionSample};
 use crate::steps::{StepDetector, StepEvent};
@@ -109,6 +110,7 @@ pub struct MotionCore {
     /// or not): the accelerometer sign's strong evidence.
     platform_up: Option<(f64, Vector3<f64>)>,
     backwards_run: u32,
+    platform_rate: PlatformRate,
     steps: StepDetector,
     step_events: Vec<StepEvent>,
     counters: Counters,
@@ -143,6 +145,7 @@ impl MotionCore {
             calibrate_s: 0.0,
             platform_up: None,
             backwards_run: 0,
+            platform_rate: PlatformRate::new(PlatformRateParams::default()),
             steps: StepDetector::new(params.steps),
             step_events: Vec::new(),
             counters: Counters::default(),
@@ -212,6 +215,12 @@ impl MotionCore {
         let q = UnitQuaternion::new_unchecked(v / n);
         if !self.sign.strong() {
             self.platform_up = Some((t, q.inverse_transform_vector(&Vector3::z())));
+        }
+        let bias = self.bias();
+        if let (Estimator::Fused(f), true) = (&mut self.estimator, self.initialized) {
+            if let Some(w) = self.platform_rate.reference(t, q, &bias) {
+                f.correct_platform_bias(&mut self.q, &w);
+            }
         }
         if !absolute {
             return;
@@ -383,6 +392,7 @@ impl MotionCore {
     }
 
     fn integrate(&mut self, t: f64, dt: f64, g: Vector3<f64>, rest: bool, calibrating: bool) {
+        self.platform_rate.gyro(t, g);
         self.still_delay.push(t, dt, g, self.rest.still_now(), rest);
         // Two loops, not one with a match inside: in WebAssembly the other estimators' code in the
         // loop body slowed fused's (by 1-2 % of the core's time).
@@ -410,6 +420,7 @@ impl MotionCore {
     fn on_gap(&mut self, seconds: f64) {
         self.counters.gaps += 1;
         self.rest.reset();
+        self.platform_rate.reset();
         self.still_delay.clear();
         if let Estimator::Fused(f) = &mut self.estimator {
             f.on_gap(seconds);

@@ -14,6 +14,8 @@
 //!   the accelerometer is the tilt measurement instead; a tilt rejected for long, or that the slow
 //!   mean keeps saying is off, snaps to it (heading kept).
 //! - At rest: the low-passed raw gyro measures the bias directly.
+//! - Platform bias aid: once the bias is known to be large, the bias that spans between two
+//!   platform orientations imply (platform_rate.rs) is measured, all three components.
 //! - Heading aid (optional): the platform's absolute orientation as a slow, gated reference for the
 //!   heading about world z; its heading offset is anchored at the first reading.
 //!
@@ -25,6 +27,7 @@
 use crate::decay::Decay;
 use crate::frames::G;
 use crate::integration::{normalized, rotation, Advance};
+use crate::platform_rate::BiasWitness;
 use crate::rest::{low_pass, StillDelay};
 use crate::sample::all_finite;
 use nalgebra::{SMatrix, SVector, UnitQuaternion, Vector2, Vector3};
@@ -133,6 +136,11 @@ pub struct FusedParams {
     pub rest_plausible_bias: f64,
     /// Use the platform's absolute orientation as a heading reference. Default true.
     pub heading_aid: bool,
+    /// Noise of the bias the platform's orientation implies over a 1-s span (see
+    /// platform_rate.rs), rad/s; `None`: not used. Default 0.5°/s.
+    pub platform_bias_noise: Option<f64>,
+    /// Its χ² gate (3 dof). Default 16.
+    pub platform_bias_gate: f64,
     /// Seconds after initialisation before tilt corrections are watched (and teach the tilt
     /// error). Default 3.
     pub settle_s: f64,
@@ -195,6 +203,8 @@ impl Default for FusedParams {
             rest_large_bias_s: 5.0,
             rest_plausible_bias: 6f64.to_radians(),
             heading_aid: true,
+            platform_bias_noise: Some(0.5f64.to_radians()),
+            platform_bias_gate: 16.0,
             settle_s: 3.0,
             correction_tau_s: 5.0,
             large_bias_rate: 0.7f64.to_radians(),
@@ -696,6 +706,21 @@ impl FusedFilter {
         for i in 3..6 {
             s.p[(i, i)] = s.p[(i, i)].min(b);
         }
+    }
+
+    /// The bias a span between two platform orientations implies (see platform_rate.rs).
+    pub fn correct_platform_bias(&mut self, q: &mut UnitQuaternion<f64>, w: &BiasWitness) {
+        let Some(noise) = self.params.platform_bias_noise else { return };
+        // A calibrated gyro's bias is smaller than what the spans err by (up to 0.6°/s on the
+        // dev files' calibrated Nexus 5, where the platform's compass pulls its heading).
+        if !self.state.large_bias {
+            return;
+        }
+        let r = w.bias - self.state.bias;
+        let mut hm = SMatrix::<f64, 3, N>::zeros();
+        hm.fixed_view_mut::<3, 3>(0, 3).fill_with_identity();
+        let rm = SMatrix::<f64, 3, 3>::identity() * (noise.powi(2) / w.span_s.max(0.1));
+        self.update(q, r, hm, rm, self.params.platform_bias_gate, [true; N]);
     }
 
     /// Heading correction from the platform's absolute orientation (device → its own z-up world).

@@ -16,6 +16,7 @@ pub mod heading;
 pub mod integration;
 pub mod layout;
 pub mod params;
+pub mod platform_rate;
 pub mod rest;
 pub mod sample;
 pub mod steps;
