@@ -76,12 +76,14 @@ pub struct StepParams {
     /// the same second): a phone turned by hand makes |a| periodic too (the hand's bounce, the
     /// lever arm), while carrying it, even swinging in the hand or in a pocket, turns it less
     /// for the |a| that walking makes. An open bout goes on. From the attitude: without a
-    /// gyroscope it never acts. deg/s per m/s², 0 = off. Default 120.
+    /// gyroscope only the tilt corrections turn it, so it seldom acts (once in the Oxford runs,
+    /// docs/STEPS-NOTES.md §13). deg/s per m/s², 0 = off. Default 120.
     pub turn_ratio: f64,
     /// While the phone turns to and fro faster than 50 deg/s (the rate of `turn_ratio`), the
     /// periodicity a bout's steps need is at least this: a sensor swept about by hand with weak
     /// bumps in |a| can reach `periodicity` by chance, walking with the phone swinging or in a
-    /// pocket is more regular. Without a gyroscope it never acts. 0 = off. Default 0.3.
+    /// pocket is more regular. Without a gyroscope it seldom acts (see `turn_ratio`). 0 = off.
+    /// Default 0.3.
     pub turn_periodicity: f64,
 }
 
