@@ -32,7 +32,7 @@ export class Hud {
     this.el.hidden = !on;
   }
 
-  /** snapshot: returns the app state (main.js state()); called only when the HUD redraws. */
+  /** snapshot: returns the app state (app/snapshot.js); called only when the HUD redraws. */
   update(nowMs, snapshot) {
     if (!this.visible || nowMs - this.lastMs < INTERVAL_MS) return;
     this.lastMs = nowMs;
