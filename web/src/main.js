@@ -8,6 +8,7 @@ import { DEFAULT_METHOD, MotionPipeline } from "./pipeline.js";
 import { TourFrame } from "./tour-frame.js";
 import { Session } from "./app/session.js";
 import { snapshot } from "./app/snapshot.js";
+import { buildMenu } from "./app/menu-items.js";
 import { Walk } from "./app/walk.js";
 import { ScreenWakeLock } from "./app/wake-lock.js";
 import { Viewer } from "./viewer/viewer.js";
@@ -27,10 +28,7 @@ import { MiniMap } from "./ui/minimap.js";
 import { WalkStatus } from "./ui/walk-status.js";
 import { LoadingIndicator } from "./ui/loading.js";
 import { ErrorCard } from "./ui/error-card.js";
-import { Menu } from "./ui/menu.js";
-import { fullscreenSupported, isFullscreen, toggleFullscreen } from "./ui/fullscreen.js";
 import { RecordButton, offerLeftRecordings } from "./ui/recording.js";
-import { acceptLogFiles } from "./ui/drop.js";
 import { registerServiceWorker } from "./pwa/register.js";
 import { DEG } from "./util/angles.js";
 
@@ -75,6 +73,12 @@ function fail(message, { fatal = false } = {}) {
   loading.set(null);
   errorCard.show(message);
   setStartVisible(false);
+}
+
+/** The menu's "Moving on" choice, kept for the next visit. */
+function chooseTransition(choice) {
+  transitionChoice = choice;
+  localStorage.setItem("panowalk.transition", choice);
 }
 
 /** What the page reports of itself (app/snapshot.js), for tests and the HUD's text. */
@@ -184,52 +188,15 @@ async function main() {
   });
   sensorCheck = new SensorCheckPanel($("check"), pipeline, { available: () => pipeline.samples > 0 });
   recordButton = new RecordButton($("record"), { pipeline, messages, store, indicator: $("rec-indicator") });
-  menu = buildMenu();
+  menu = buildMenu({
+    session, pipeline, hud, calibration, sensorCheck, recordButton, startSensors, transitionChoice, chooseTransition,
+    walk, frame, angles, scenes, links, messages, // for Make a tour and Author mode
+  });
 
   $("start-button").addEventListener("click", startSensors);
   $("drag-only").addEventListener("click", () => setStartVisible(false));
   $("recenter").addEventListener("click", () => session.recenter(scenes.current?.startBearing ?? 0));
-  $("gyro").addEventListener("click", () => session.toggleGyro());
-  $("use-sensors").addEventListener("click", startSensors);
-  $("hud-toggle").addEventListener("click", () => hud.toggle());
-  $("calibrate").addEventListener("click", () => calibration.open());
-  $("sensor-check").addEventListener("click", () => sensorCheck.open());
-  $("fullscreen").addEventListener("click", () => toggleFullscreen());
-  $("transition").value = transitionChoice;
-  $("transition").addEventListener("change", (e) => {
-    transitionChoice = e.target.value;
-    localStorage.setItem("panowalk.transition", transitionChoice);
-  });
-  $("replay-screen").addEventListener("change", (e) => session.chooseScreenAngle(Number(e.target.value)));
-  acceptLogFiles($("replay-file"), (file) => session.replay(file));
   $("source").textContent = SOURCE_WORDS.drag;
-  // Make a tour and Author mode (issue 17), each loaded on first use, in the menu's "tours" slot.
-  const openStoredTour = (url) => {
-    const address = new URL(location.href);
-    address.searchParams.set("tour", url); // a reload reopens it
-    history.replaceState(null, "", address);
-    return walk.open(url);
-  };
-  const unloaded = (e) => messages.show("lazy", `This part of the app could not be loaded (${e.message}).`, "error");
-  const tool = { container: document.body, messages };
-  menu.add({
-    id: "make-tour",
-    label: "Make a tour from your photos",
-    run: () =>
-      import("./tourmaker/panel.js").then(
-        (m) => m.openTourMaker({ ...tool, onOpenTour: openStoredTour }),
-        unloaded,
-      ),
-  });
-  menu.add({
-    id: "author",
-    label: "Author mode: north and links",
-    run: () =>
-      import("./author/panel.js").then(
-        (m) => m.openAuthorMode({ ...tool, frame, angles, scenes, onEdited: (s) => links.show(s) }),
-        unloaded,
-      ),
-  });
   const insecure = secureContextProblem();
   if (insecure) $("start-note").textContent = insecure;
   if (params.has("hud")) hud.toggle(true);
@@ -260,38 +227,6 @@ async function openTour() {
   const ok = await walk.open(tourUrl);
   if (ok) setStartVisible(!$("start").hidden && session.source !== "replay");
   return ok;
-}
-
-/** The menu and when each item applies. */
-function buildMenu() {
-  const sensorsPossible = () => !secureContextProblem() && "DeviceMotionEvent" in window;
-  const moving = () => session.source !== "drag";
-  return new Menu($("menu-button"), $("menu"), $("menu-scrim"), [
-    {
-      el: $("use-sensors"),
-      visible: () => session.source === "drag" && session.motion.status === "off" && sensorsPossible(),
-    },
-    {
-      el: $("gyro"),
-      visible: moving,
-      pressed: () => session.gyro,
-      label: () => `Follow the ${session.source === "replay" ? "recording" : "phone"}: ${session.gyro ? "on" : "off"}`,
-    },
-    { el: $("calibrate"), visible: moving },
-    { el: $("sensor-check"), visible: () => moving() && pipeline.samples > 0 },
-    {
-      el: $("replay-screen-item"),
-      visible: () => session.screenGuess?.angle != null,
-      sync: () => ($("replay-screen").value = String(session.screenGuess.angle)),
-    },
-    { el: $("hud-toggle"), pressed: () => hud.visible },
-    { el: $("record"), visible: () => session.source === "live" || recordButton.recorder !== null },
-    {
-      el: $("fullscreen"),
-      visible: fullscreenSupported,
-      label: () => (isFullscreen() ? "Leave fullscreen" : "Fullscreen"),
-    },
-  ]);
 }
 
 /** "offline" in the header while the network is gone. */
