@@ -7,6 +7,8 @@ import wasmUrl from "../../wasm-core/pkg/panowalk_core_bg.wasm?url";
 import { DEFAULT_METHOD, MotionPipeline } from "./pipeline.js";
 import { TourFrame } from "./tour-frame.js";
 import { Session } from "./app/session.js";
+import { snapshot } from "./app/snapshot.js";
+import { buildMenu } from "./app/menu-items.js";
 import { Walk } from "./app/walk.js";
 import { ScreenWakeLock } from "./app/wake-lock.js";
 import { Viewer } from "./viewer/viewer.js";
@@ -26,10 +28,7 @@ import { MiniMap } from "./ui/minimap.js";
 import { WalkStatus } from "./ui/walk-status.js";
 import { LoadingIndicator } from "./ui/loading.js";
 import { ErrorCard } from "./ui/error-card.js";
-import { Menu } from "./ui/menu.js";
-import { fullscreenSupported, isFullscreen, toggleFullscreen } from "./ui/fullscreen.js";
 import { RecordButton, offerLeftRecordings } from "./ui/recording.js";
-import { acceptLogFiles } from "./ui/drop.js";
 import { registerServiceWorker } from "./pwa/register.js";
 import { DEG } from "./util/angles.js";
 
@@ -76,68 +75,18 @@ function fail(message, { fatal = false } = {}) {
   setStartVisible(false);
 }
 
-/** A plain snapshot for tests and the HUD's text. */
+/** The menu's "Moving on" choice, kept for the next visit. */
+function chooseTransition(choice) {
+  transitionChoice = choice;
+  localStorage.setItem("panowalk.transition", choice);
+}
+
+/** What the page reports of itself (app/snapshot.js), for tests and the HUD's text. */
 function state() {
-  const replayer = session?.replayer;
-  const recorder = recordButton?.recorder ?? null;
-  return {
-    ready: status.ready,
-    scene: scenes?.current?.id ?? null,
-    sceneTitle: scenes?.current?.title ?? null,
-    tourTitle: walk?.tour?.title ?? null,
-    cameraQuaternion: [camera.w, camera.x, camera.y, camera.z],
-    coreQuaternion: pipeline ? pipeline.quaternion() : null,
-    yaw: angles.yaw,
-    viewBearing: scenes?.current ? frame.bearingAt(angles.yaw) : null,
-    pitch: angles.pitch,
-    roll: angles.roll,
-    fov: view.fov,
-    steps: pipeline ? pipeline.stepCount() : 0,
-    cadence: pipeline ? pipeline.cadence() : NaN,
-    bias: pipeline ? pipeline.bias() : [0, 0, 0],
-    rest: pipeline ? pipeline.rest() : false,
-    initialized: pipeline ? pipeline.initialized() : false,
-    source: session?.source ?? "drag",
-    sensorStatus: session?.motion.status ?? "off",
-    gyro: session?.gyro ?? true,
-    screenAngle: pipeline ? pipeline.angle() : 0,
-    screenGuess: session?.screenGuess ? { ...session.screenGuess } : null,
-    sampleRate: pipeline ? pipeline.sampleRate() : 0,
-    samples: pipeline?.samples ?? 0,
-    fading: viewer ? viewer.fading() : false,
-    transition: { choice: transitionChoice, running: viewer?.transition() ?? null, last: walk?.lastTransition ?? null },
-    replay: replayer ? { done: replayer.done, progress: replayer.progress() } : null,
-    recording: recorder !== null,
-    recordingProgress: recorder?.progress() ?? null,
-    leftRecordings: status.leftRecordings,
-    sensorCheck: sensorCheck ? {
-      active: sensorCheck.active,
-      progress: sensorCheck.check?.progress() ?? 0,
-      text: sensorCheck.text.textContent,
-      curve: sensorCheck.plot.childElementCount > 0,
-    } : null,
-    calibration: calibration ? {
-      active: calibration.active,
-      progress: pipeline.core.calibrationProgress(),
-      text: calibration.text.textContent,
-    } : null,
-    lastStep: walk?.lastStep ?? null,
-    walking: walkStatus ? { ...walkStatus.snapshot(), feedback: walk?.feedback ?? null } : null,
-    stepsNeeded: walk ? walk.stepsNeeded() : null,
-    loading: { ...loading.info, detail: scenes?.loadingState() ?? null },
-    image: scenes ? { quality: scenes.quality, shown: scenes.shown.slice() } : null,
-    edgeLinks: edgeLinks ? edgeLinks.snapshot() : [],
-    wakeLock: wakeLock.state,
-    fullscreen: isFullscreen(),
-    menuOpen: menu?.isOpen ?? false,
-    startPanel: !$("start").hidden,
-    errorCard: errorCard.visible ? errorCard.message : null,
-    offline: navigator.onLine === false,
-    note: status.note,
-    error: status.error,
-    maxTextureSize: viewer?.maxTextureSize ?? 0,
-    frames: status.frames,
-  };
+  return snapshot({
+    status, view, camera, angles, frame, loading, wakeLock, errorCard, transitionChoice,
+    pipeline, session, scenes, walk, viewer, recordButton, sensorCheck, calibration, walkStatus, edgeLinks, menu,
+  });
 }
 // state() for tests and the curious; recordingText() is the log being recorded, as it would download.
 window.panowalk = { state, recordingText: () => recordButton?.recorder?.text() ?? null };
@@ -239,52 +188,15 @@ async function main() {
   });
   sensorCheck = new SensorCheckPanel($("check"), pipeline, { available: () => pipeline.samples > 0 });
   recordButton = new RecordButton($("record"), { pipeline, messages, store, indicator: $("rec-indicator") });
-  menu = buildMenu();
+  menu = buildMenu({
+    session, pipeline, hud, calibration, sensorCheck, recordButton, startSensors, transitionChoice, chooseTransition,
+    walk, frame, angles, scenes, links, messages, // for Make a tour and Author mode
+  });
 
   $("start-button").addEventListener("click", startSensors);
   $("drag-only").addEventListener("click", () => setStartVisible(false));
   $("recenter").addEventListener("click", () => session.recenter(scenes.current?.startBearing ?? 0));
-  $("gyro").addEventListener("click", () => session.toggleGyro());
-  $("use-sensors").addEventListener("click", startSensors);
-  $("hud-toggle").addEventListener("click", () => hud.toggle());
-  $("calibrate").addEventListener("click", () => calibration.open());
-  $("sensor-check").addEventListener("click", () => sensorCheck.open());
-  $("fullscreen").addEventListener("click", () => toggleFullscreen());
-  $("transition").value = transitionChoice;
-  $("transition").addEventListener("change", (e) => {
-    transitionChoice = e.target.value;
-    localStorage.setItem("panowalk.transition", transitionChoice);
-  });
-  $("replay-screen").addEventListener("change", (e) => session.chooseScreenAngle(Number(e.target.value)));
-  acceptLogFiles($("replay-file"), (file) => session.replay(file));
   $("source").textContent = SOURCE_WORDS.drag;
-  // Make a tour and Author mode (issue 17), each loaded on first use, in the menu's "tours" slot.
-  const openStoredTour = (url) => {
-    const address = new URL(location.href);
-    address.searchParams.set("tour", url); // a reload reopens it
-    history.replaceState(null, "", address);
-    return walk.open(url);
-  };
-  const unloaded = (e) => messages.show("lazy", `This part of the app could not be loaded (${e.message}).`, "error");
-  const tool = { container: document.body, messages };
-  menu.add({
-    id: "make-tour",
-    label: "Make a tour from your photos",
-    run: () =>
-      import("./tourmaker/panel.js").then(
-        (m) => m.openTourMaker({ ...tool, onOpenTour: openStoredTour }),
-        unloaded,
-      ),
-  });
-  menu.add({
-    id: "author",
-    label: "Author mode: north and links",
-    run: () =>
-      import("./author/panel.js").then(
-        (m) => m.openAuthorMode({ ...tool, frame, angles, scenes, onEdited: (s) => links.show(s) }),
-        unloaded,
-      ),
-  });
   const insecure = secureContextProblem();
   if (insecure) $("start-note").textContent = insecure;
   if (params.has("hud")) hud.toggle(true);
@@ -315,38 +227,6 @@ async function openTour() {
   const ok = await walk.open(tourUrl);
   if (ok) setStartVisible(!$("start").hidden && session.source !== "replay");
   return ok;
-}
-
-/** The menu and when each item applies. */
-function buildMenu() {
-  const sensorsPossible = () => !secureContextProblem() && "DeviceMotionEvent" in window;
-  const moving = () => session.source !== "drag";
-  return new Menu($("menu-button"), $("menu"), $("menu-scrim"), [
-    {
-      el: $("use-sensors"),
-      visible: () => session.source === "drag" && session.motion.status === "off" && sensorsPossible(),
-    },
-    {
-      el: $("gyro"),
-      visible: moving,
-      pressed: () => session.gyro,
-      label: () => `Follow the ${session.source === "replay" ? "recording" : "phone"}: ${session.gyro ? "on" : "off"}`,
-    },
-    { el: $("calibrate"), visible: moving },
-    { el: $("sensor-check"), visible: () => moving() && pipeline.samples > 0 },
-    {
-      el: $("replay-screen-item"),
-      visible: () => session.screenGuess?.angle != null,
-      sync: () => ($("replay-screen").value = String(session.screenGuess.angle)),
-    },
-    { el: $("hud-toggle"), pressed: () => hud.visible },
-    { el: $("record"), visible: () => session.source === "live" || recordButton.recorder !== null },
-    {
-      el: $("fullscreen"),
-      visible: fullscreenSupported,
-      label: () => (isFullscreen() ? "Leave fullscreen" : "Fullscreen"),
-    },
-  ]);
 }
 
 /** "offline" in the header while the network is gone. */
