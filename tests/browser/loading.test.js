@@ -80,10 +80,11 @@ test("loading and errors", { skip, timeout: 600_000 }, async (t) => {
 
     // The full image is held: the preview is what is shown, the bar says how far the image is.
     await held.requested;
-    const pv = await waitState(page, (s) => s.image?.quality === "preview" && s.frames > 3, null, LOAD);
+    // The quality is set when the preview decodes, the loading phase at the next frame.
+    const isPreview = (s) => s.image?.quality === "preview" && s.loading.phase === "full" && s.frames > 3;
+    const pv = await waitState(page, isPreview, null, LOAD);
     assert.equal(pv.scene, "a");
     assert.equal(pv.loading.visible, true);
-    assert.equal(pv.loading.phase, "full");
     assert.match(pv.loading.text, /^Loading the full image · 0 %/);
     await page.click("#drag-only");
     const shot = await page.screenshot();
