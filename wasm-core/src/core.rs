@@ -392,7 +392,9 @@ impl MotionCore {
     }
 
     fn integrate(&mut self, t: f64, dt: f64, g: Vector3<f64>, rest: bool, calibrating: bool) {
-        self.platform_rate.gyro(t, g);
+        if let Estimator::Fused(_) = self.estimator {
+            self.platform_rate.gyro(t, g);
+        }
         self.still_delay.push(t, dt, g, self.rest.still_now(), rest);
         // Two loops, not one with a match inside: in WebAssembly the other estimators' code in the
         // loop body slowed fused's (by 1-2 % of the core's time).
