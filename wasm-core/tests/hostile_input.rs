@@ -2,7 +2,7 @@
 //! quaternion is finite and unit, the bias stays bounded, and after the bad stretch the estimate
 //! recovers on good data. Seeded: `PROPTEST_RNG_SEED` (default below) reproduces a run;
 //! `PROPTEST_CASES` overrides the number of cases per test (defaults: 10^6 hostile sequences,
-//! 20 000 recoveries).
+//! 20 000 recoveries, 5 000 sequences with platform orientations).
 
 use nalgebra::{UnitQuaternion, Vector3};
 use panowalk_core::frames::G;
@@ -110,6 +110,44 @@ fn fused_recovers_after_a_bad_stretch() {
             prop_assert!(incl < 2.0, "inclination {incl:.3} deg after recovery");
             let err = (e.bias - bias).norm().to_degrees();
             prop_assert!(err < 0.1, "bias error {err:.3} deg/s after recovery");
+            Ok(())
+        })
+        .unwrap();
+}
+
+/// A platform orientation: near the primed one (so spans end and witnesses run, on hostile
+/// gyro samples), or garbage (non-finite, zero, huge, anywhere).
+fn nasty_orientation() -> impl Strategy<Value = (f64, [f64; 4], bool)> {
+    let near = proptest::array::uniform3(-0.05..0.05f64).prop_map(|[x, y, z]| [1.0, x, y, z]);
+    let q = prop_oneof![3 => near, 1 => proptest::array::uniform4(nasty_f64())];
+    (nasty_dt(), q, any::<bool>())
+}
+
+/// The platform's orientations are a measurement of the bias once the bias is large
+/// (platform_rate.rs): interleaved at any times and of any value with hostile samples, they keep
+/// the estimate finite and unit and the bias bounded.
+#[test]
+fn hostile_platform_orientations_keep_fused_sane() {
+    // In the large-bias mode first (a still phone whose gyro reads 3 deg/s), with platform
+    // readings that agree, so the bias witnesses run.
+    let mut primed = MotionCore::new(Params::default());
+    let bias = Vector3::new(3.0, -2.0, 1.0).map(f64::to_radians);
+    for i in 0..600 {
+        let t = i as f64 / 60.0;
+        primed.push(&MotionSample { t, gyro: Some(bias), accel: Some(Vector3::new(0.0, 0.0, G)) });
+        primed.push_heading_reference(t, [1.0, 0.0, 0.0, 0.0], i % 2 == 0);
+    }
+    assert!(primed.estimate().large_bias, "the primed core is in the large-bias mode");
+    // Up to 150 events: long enough for the 1-s spans to end.
+    runner(5_000)
+        .run(&proptest::collection::vec((nasty_sample(), nasty_orientation()), 1..150), |events| {
+            let mut core = primed.clone();
+            let mut t = 10.0;
+            for (sample, (dt, q, absolute)) in &events {
+                feed(&mut core, &mut t, std::slice::from_ref(sample))?;
+                let tq = t + dt;
+                core.push_heading_reference(tq, *q, *absolute);
+            }
             Ok(())
         })
         .unwrap();
