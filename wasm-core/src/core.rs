@@ -216,9 +216,8 @@ impl MotionCore {
         if !self.sign.strong() {
             self.platform_up = Some((t, q.inverse_transform_vector(&Vector3::z())));
         }
-        let bias = self.bias();
         if let (Estimator::Fused(f), true) = (&mut self.estimator, self.initialized) {
-            if let Some(w) = self.platform_rate.reference(t, q, &bias) {
+            if let Some(w) = self.platform_rate.reference(t, q, &f.bias()) {
                 f.correct_platform_bias(&mut self.q, &w);
             }
         }

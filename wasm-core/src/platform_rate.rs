@@ -36,6 +36,9 @@ pub struct BiasWitness {
     pub span_s: f64,
 }
 
+/// An end of a span is calm only if the last gyro sample is this recent, s.
+const FRESH_S: f64 = 0.1;
+
 #[derive(Clone, Copy, Debug)]
 struct Anchor {
     t: f64,
@@ -43,6 +46,23 @@ struct Anchor {
     /// The raw gyro's rotation since `t` (device frame).
     gyro: UnitQuaternion<f64>,
     calm: bool,
+}
+
+impl Anchor {
+    /// The bias the span from here to the platform orientation `q` at `t` implies, if it turned
+    /// at most `max_turn`.
+    fn witness(&self, t: f64, q: &UnitQuaternion<f64>, max_turn: f64) -> Option<BiasWitness> {
+        let platform = self.q.inverse() * q;
+        if platform.angle() > max_turn {
+            return None;
+        }
+        // G·P⁻¹ = Exp(∫ P(τ)·b dτ) for a constant bias b (P(τ): the turn since the anchor), and P
+        // over the span averages to its half-way turn, to second order.
+        let excess = self.gyro * platform.inverse();
+        let span_s = t - self.t;
+        let bias = platform.powf(0.5).inverse_transform_vector(&excess.scaled_axis()) / span_s;
+        Some(BiasWitness { bias, span_s })
+    }
 }
 
 /// Pairs platform orientations with the raw gyro's rotation between them.
@@ -80,21 +100,11 @@ impl PlatformRate {
     /// the rate the phone turns at). Returns the bias the span that ends here implies, if usable.
     pub fn reference(&mut self, t: f64, q: UnitQuaternion<f64>, bias: &Vector3<f64>) -> Option<BiasWitness> {
         let p = self.params;
-        let calm = self.last.is_some_and(|(tl, w)| t - tl < 0.1 && (w - bias).norm() <= p.max_end_rate);
-        let witness = match self.anchor {
-            Some(a) if t - a.t < p.span_s => return None,
-            Some(a) if a.calm && calm && t - a.t <= 2.0 * p.span_s => {
-                // G·P⁻¹ = Exp(∫ P(τ)·b dτ) for a constant bias b (P(τ): the turn since the anchor),
-                // and P over the span averages to its half-way turn, to second order.
-                let platform = a.q.inverse() * q;
-                let excess = a.gyro * platform.inverse();
-                let half = platform.powf(0.5);
-                let span_s = t - a.t;
-                let bias = half.inverse_transform_vector(&excess.scaled_axis()) / span_s;
-                (platform.angle() <= p.max_turn).then_some(BiasWitness { bias, span_s })
-            }
-            _ => None,
-        };
+        if self.anchor.is_some_and(|a| t - a.t < p.span_s) {
+            return None;
+        }
+        let calm = self.last.is_some_and(|(tl, w)| t - tl < FRESH_S && (w - bias).norm() <= p.max_end_rate);
+        let witness = self.anchor.filter(|a| a.calm && calm && t - a.t <= 2.0 * p.span_s).and_then(|a| a.witness(t, &q, p.max_turn));
         self.anchor = Some(Anchor { t, q, gyro: UnitQuaternion::identity(), calm });
         witness
     }
