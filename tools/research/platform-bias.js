@@ -8,12 +8,12 @@ import { replayLog } from "../replay.js";
 import { loadEvents } from "../accuracy/events.js";
 import { fileMetrics } from "../accuracy/metrics.js";
 import { median } from "../lib/stats.js";
+import { quaternionWxyz } from "../lib/angles.js";
 
 const D2R = Math.PI / 180;
 const SPAN_S = 1;
 const MAX_TURN = 0.3;
 const quiet = () => {};
-const quat = (q) => new Quaternion(q[1], q[2], q[3], q[0]);
 
 /** The bias (deg/s, device frame) that `list`'s orientations ({t, q}) imply for the raw gyro. */
 function impliedBias(motion, list) {
@@ -25,7 +25,7 @@ function impliedBias(motion, list) {
     while (j < list.length && list[j].t < a.t + SPAN_S) j++;
     if (j >= list.length) break;
     const b = list[j];
-    const platform = quat(a.q).invert().multiply(quat(b.q));
+    const platform = quaternionWxyz(a.q).invert().multiply(quaternionWxyz(b.q));
     if (2 * Math.acos(Math.min(1, Math.abs(platform.w))) > MAX_TURN) continue;
     while (k < motion.length && motion[k].t <= a.t) k++;
     const gyro = new Quaternion();

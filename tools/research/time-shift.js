@@ -2,11 +2,11 @@
 // (slerp between neighbours; negative = a later one), then scored. Prints per file and the medians.
 // node tools/research/time-shift.js <log>... [env SHIFTS="-0.5,-0.25,0" METHOD=fused]
 
-import { Quaternion } from "three";
 import { replayLog } from "../replay.js";
 import { loadEvents } from "../accuracy/events.js";
 import { fileMetrics } from "../accuracy/metrics.js";
 import { median } from "../lib/stats.js";
+import { quaternionWxyz } from "../lib/angles.js";
 
 const shifts = (process.env.SHIFTS ?? "-0.75,-0.5,-0.35,-0.25,0").split(",").map(Number);
 const method = process.env.METHOD ?? "fused";
@@ -15,13 +15,12 @@ const quiet = () => {};
 /** `r`'s estimates with each quaternion taken `shift` samples earlier (slerp); the ends kept. */
 function shifted(r, shift) {
   const est = new Float64Array(r.estimates);
-  const [a, b] = [new Quaternion(), new Quaternion()];
-  const at = (q, i) => q.set(r.estimates[i + 1], r.estimates[i + 2], r.estimates[i + 3], r.estimates[i]);
   for (let i = 0; i < r.times.length; i++) {
     const x = i - shift;
     const i0 = Math.floor(x);
     if (i0 < 0 || i0 + 1 >= r.times.length) continue;
-    at(a, i0 * r.stride).slerp(at(b, (i0 + 1) * r.stride), x - i0);
+    const next = quaternionWxyz(r.estimates, (i0 + 1) * r.stride);
+    const a = quaternionWxyz(r.estimates, i0 * r.stride).slerp(next, x - i0);
     est.set([a.w, a.x, a.y, a.z], i * r.stride);
   }
   return { ...r, estimates: est };
