@@ -5,15 +5,14 @@
 use panowalk_core::{Method, MotionCore, Params, INPUT_STRIDE};
 use std::time::Instant;
 
+#[path = "common/rows.rs"]
+mod rows;
+
 /// Rows per `push_batch`, as tools/bench/run.js feeds the WASM core.
 const BATCH: usize = 1024;
 
 fn main() {
-    let mut args = std::env::args().skip(1);
-    let path = args.next().expect("usage: bench_rows <rows.f64> [repeats]");
-    let repeats: usize = args.next().map_or(7, |s| s.parse().expect("repeats: a number"));
-    let bytes = std::fs::read(&path).expect("cannot read the rows file");
-    let rows: Vec<f64> = bytes.chunks_exact(8).map(|b| f64::from_le_bytes(b.try_into().unwrap())).collect();
+    let (rows, repeats) = rows::rows_and_repeats("bench_rows");
     let n = rows.len() / INPUT_STRIDE;
     let mut out = Vec::new();
     let mut steps = 0;

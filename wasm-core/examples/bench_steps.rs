@@ -7,12 +7,11 @@ use panowalk_core::steps::{StepDetector, StepParams};
 use panowalk_core::{Method, MotionCore, Params, INPUT_STRIDE, OUTPUT_STRIDE};
 use std::time::Instant;
 
+#[path = "common/rows.rs"]
+mod rows;
+
 fn main() {
-    let mut args = std::env::args().skip(1);
-    let path = args.next().expect("usage: bench_steps <rows.f64> [repeats]");
-    let repeats: usize = args.next().map_or(7, |s| s.parse().expect("repeats: a number"));
-    let bytes = std::fs::read(&path).expect("cannot read the rows file");
-    let rows: Vec<f64> = bytes.chunks_exact(8).map(|b| f64::from_le_bytes(b.try_into().unwrap())).collect();
+    let (rows, repeats) = rows::rows_and_repeats("bench_steps");
     let mut out = Vec::new();
     MotionCore::new(Params::with_method(Method::Fused)).push_batch(&rows, &mut out);
     let input: Vec<(f64, Option<Vector3<f64>>, UnitQuaternion<f64>)> = rows
