@@ -17,7 +17,10 @@ export function registerServiceWorker(messages) {
       setTimeout(() => messages.hide("offline"), 4000);
     },
     onRegisterError(e) {
-      messages.show("sw", `Offline mode is unavailable (${e?.message ?? e}).`, "warn");
+      // Plain words on the screen (private windows and some browsers refuse service workers);
+      // the reason for whoever debugs it.
+      console.warn("service worker not registered:", e);
+      messages.show("sw", "Offline mode is not available in this browser; the tour still works online.", "warn");
     },
   });
 }
