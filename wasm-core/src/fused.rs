@@ -148,6 +148,10 @@ pub struct FusedParams {
     pub correction_tau_s: f64,
     /// A steady tilt-correction rate above this means a large bias, rad/s. Default 0.7°/s.
     pub large_bias_rate: f64,
+    /// The attitude's process noise grows by this × |`Advance::coarse`|²: the integration's own
+    /// error, which a coarse or uneven sampling of fast motion (a janky page) makes large, and
+    /// which the tilt corrections should not teach the bias. Default 0.3.
+    pub coarse_noise: f64,
     /// A steady heading-innovation rate above this means a large vertical bias, rad/s; `None`:
     /// the heading innovations are not watched. Default `None` (indoor compasses swing too much).
     pub heading_watch_rate: Option<f64>,
@@ -208,6 +212,7 @@ impl Default for FusedParams {
             settle_s: 3.0,
             correction_tau_s: 5.0,
             large_bias_rate: 0.7f64.to_radians(),
+            coarse_noise: 0.3,
             heading_watch_rate: None,
             heading_watch_tau_s: 20.0,
             heading_noise: 0.5,
@@ -276,6 +281,8 @@ struct State {
     /// The largest rate over the interval last predicted, rad/s.
     rate: f64,
     correction_rate: Vector2<f64>,
+    /// Σ |`Advance::coarse`|² since the filter last ran, rad².
+    filter_coarse_sq: f64,
     last_heading_innovation: Option<f64>,
     heading_rate: f64,
     large_bias: bool,
@@ -334,6 +341,7 @@ impl FusedFilter {
             since_turn_s: f64::INFINITY,
             rate: 0.0,
             correction_rate: Vector2::zeros(),
+            filter_coarse_sq: 0.0,
             last_heading_innovation: None,
             heading_rate: 0.0,
             large_bias: false,
@@ -397,6 +405,7 @@ impl FusedFilter {
     ) {
         let s = &mut self.state;
         s.filter_h += adv.h;
+        s.filter_coarse_sq += adv.coarse.norm_squared();
         s.filter_rate_sq = s.filter_rate_sq.max((gyro - s.bias).norm_squared());
         if dt > 0.0 {
             let usual = *s.usual_dt.get_or_insert(dt);
@@ -411,10 +420,12 @@ impl FusedFilter {
         s.filter_h = 0.0;
         s.filter_rate_sq = 0.0;
         s.filter_excess_s = 0.0;
+        let coarse_sq = s.filter_coarse_sq;
+        s.filter_coarse_sq = 0.0;
         if excess > 0.0 {
             self.on_stall(excess, rate);
         }
-        self.predict(q, h, rate);
+        self.predict(q, h, rate, coarse_sq);
         if !initialized {
             return;
         }
@@ -458,9 +469,10 @@ impl FusedFilter {
         self.state.accel_trusted
     }
 
-    /// Covariance propagation after an RK4 step of `h` s ending at `q`, at rate magnitude `rate`.
+    /// Covariance propagation after an RK4 step of `h` s ending at `q`, at rate magnitude `rate`,
+    /// the integration's own error variance `coarse_sq` (rad², see `coarse_noise`) added.
     /// F = I except F_θb = −R·h and F_ee = φ·I; written out by blocks (8×8 products cost 4× more).
-    fn predict(&mut self, q: &UnitQuaternion<f64>, h: f64, rate: f64) {
+    fn predict(&mut self, q: &UnitQuaternion<f64>, h: f64, rate: f64, coarse_sq: f64) {
         let p = &self.params;
         let a = q.to_rotation_matrix().into_inner() * -h;
         let phi = self.coeffs.tilt_error.at(h);
@@ -487,7 +499,7 @@ impl FusedFilter {
         m.fixed_view_mut::<3, 2>(3, 6).copy_from(&be);
         m.fixed_view_mut::<2, 3>(6, 3).copy_from(&be.transpose());
         m.fixed_view_mut::<2, 2>(6, 6).copy_from(&ee);
-        let rate_var = (p.gyro_noise.powi(2) + (p.gyro_scale_noise * rate).powi(2)) * h;
+        let rate_var = (p.gyro_noise.powi(2) + (p.gyro_scale_noise * rate).powi(2)) * h + p.coarse_noise * coarse_sq;
         let walk = p.bias_walk.powi(2) * h;
         let e = p.tilt_error_sigma.powi(2) * (1.0 - phi * phi);
         for (i, v) in [rate_var, rate_var, rate_var, walk, walk, walk, e, e].into_iter().enumerate() {
@@ -978,7 +990,7 @@ mod tests {
         {
             want[(i, i)] += v;
         }
-        f.predict(&q, h, rate);
+        f.predict(&q, h, rate, 0.0);
         let err = (f.state.p - want).abs().max();
         assert!(err < 1e-15, "largest difference {err:e}");
         assert_eq!(f.state.p, f.state.p.transpose());

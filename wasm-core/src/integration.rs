@@ -82,6 +82,10 @@ pub struct Advance {
     pub gap: bool,
     /// The sample's time did not advance: it was not used.
     pub ignored: bool,
+    /// What this step's rotation would lose without its middle sample (rad, device frame, to
+    /// first order): a sample of the integration's own error at half the rate, large when fast
+    /// motion is sampled coarsely or unevenly (see `FusedParams::coarse_noise`).
+    pub coarse: Vector3<f64>,
 }
 
 /// Pairs samples into RK4 steps. Rates are stored raw and the bias is subtracted when a step is
@@ -130,7 +134,7 @@ impl Rk4Stepper {
             });
             self.start = Some(new);
             self.mid = None;
-            return Advance { h, gap: true, ignored: false };
+            return Advance { h, gap: true, ..Advance::default() };
         }
         match self.mid {
             None => {
@@ -143,7 +147,8 @@ impl Rk4Stepper {
                 *q = rk4_step(q, &(start.w - bias), &(w_mid - bias), &(new.w - bias), h);
                 self.start = Some(new);
                 self.mid = None;
-                Advance { h, ..Advance::default() }
+                let coarse = coarse(&start, &mid, &new);
+                Advance { h, coarse, ..Advance::default() }
             }
         }
     }
@@ -164,6 +169,14 @@ impl Rk4Stepper {
             _ => *q,
         }
     }
+}
+
+/// What dropping the middle sample `b` would change in the rotation through `a`, `b`, `c`
+/// (rad, to first order): the rate's departure from linear between the ends, weighted by the
+/// step. A bias cancels out of it.
+fn coarse(a: &Rate, b: &Rate, c: &Rate) -> Vector3<f64> {
+    let (d1, d2) = (b.t - a.t, c.t - b.t);
+    (b.w * (d1 + d2) - a.w * d2 - c.w * d1) * 0.5
 }
 
 /// RK4 over one interval with the rate linearly interpolated at its middle.
@@ -189,6 +202,18 @@ mod tests {
 
     fn closed_form(w: Vector3<f64>, t: f64) -> UnitQuaternion<f64> {
         UnitQuaternion::from_scaled_axis(w * t)
+    }
+
+    #[test]
+    fn coarse_is_the_middle_samples_departure_from_linear() {
+        let r = |t: f64, w: Vector3<f64>| Rate { t, w };
+        let (a, c) = (r(0.0, Vector3::new(1.0, 0.0, 0.0)), r(0.05, Vector3::new(2.0, 1.0, 0.0)));
+        // On the line between the ends (uneven spacing too): nothing lost.
+        let on_line = r(0.02, Vector3::new(1.4, 0.4, 0.0));
+        assert!(coarse(&a, &on_line, &c).norm() < 1e-15);
+        // 0.5 rad/s above the line about z: half the step × 0.5.
+        let off = r(0.02, Vector3::new(1.4, 0.4, 0.5));
+        assert!((coarse(&a, &off, &c) - Vector3::new(0.0, 0.0, 0.0125)).norm() < 1e-15);
     }
 
     #[test]
