@@ -141,6 +141,11 @@ pub struct FusedParams {
     pub platform_bias_noise: Option<f64>,
     /// Its χ² gate (3 dof). Default 16.
     pub platform_bias_gate: f64,
+    /// The same while the gyro counts as calibrated, rad/s; `None`: not used then. Default 4°/s:
+    /// a calibrated gyro's bias is smaller than what a span errs by where the platform's compass
+    /// pulls its heading (up to 0.6°/s on the dev files' Nexus 5), and that error lasts tens of
+    /// seconds, so the spans are far from independent: 0.6°/s × √45 ≈ 4°/s.
+    pub platform_bias_noise_calibrated: Option<f64>,
     /// Seconds after initialisation before tilt corrections are watched (and teach the tilt
     /// error). Default 3.
     pub settle_s: f64,
@@ -209,6 +214,7 @@ impl Default for FusedParams {
             heading_aid: true,
             platform_bias_noise: Some(0.5f64.to_radians()),
             platform_bias_gate: 16.0,
+            platform_bias_noise_calibrated: Some(4f64.to_radians()),
             settle_s: 3.0,
             correction_tau_s: 5.0,
             large_bias_rate: 0.7f64.to_radians(),
@@ -722,12 +728,9 @@ impl FusedFilter {
 
     /// The bias a span between two platform orientations implies (see platform_rate.rs).
     pub fn correct_platform_bias(&mut self, q: &mut UnitQuaternion<f64>, w: &BiasWitness) {
-        let Some(noise) = self.params.platform_bias_noise else { return };
-        // A calibrated gyro's bias is smaller than what the spans err by (up to 0.6°/s on the
-        // dev files' calibrated Nexus 5, where the platform's compass pulls its heading).
-        if !self.state.large_bias {
-            return;
-        }
+        let p = &self.params;
+        let noise = if self.state.large_bias { p.platform_bias_noise } else { p.platform_bias_noise_calibrated };
+        let Some(noise) = noise else { return };
         let r = w.bias - self.state.bias;
         let mut hm = SMatrix::<f64, 3, N>::zeros();
         hm.fixed_view_mut::<3, 3>(0, 3).fill_with_identity();
@@ -940,6 +943,24 @@ mod tests {
         let err = (f.state.p - want).abs().max();
         assert!(err < 1e-15, "largest difference {err:e}");
         assert!((q.norm() - 1.0).abs() < 1e-12);
+    }
+
+    /// Calibrated, one span barely moves the bias; minutes of spans that agree do teach it.
+    #[test]
+    fn platform_spans_teach_a_calibrated_gyro_slowly() {
+        let mut f = FusedFilter::new(FusedParams::default(), 0.5);
+        let mut q = UnitQuaternion::identity();
+        let b = Vector3::new(0.6f64.to_radians(), 0.0, -0.3f64.to_radians());
+        let w = BiasWitness { bias: b, span_s: 1.0 };
+        f.correct_platform_bias(&mut q, &w);
+        assert!(!f.large_bias());
+        assert!(f.bias().norm() < 0.02 * b.norm(), "one span: {:?}", f.bias());
+        for _ in 0..300 {
+            f.predict(&q, 1.0, 0.0, 0.0);
+            f.correct_platform_bias(&mut q, &w);
+        }
+        assert!((f.bias() - b).norm() < 0.5 * b.norm(), "five minutes of spans: {:?}", f.bias());
+        assert!(!f.large_bias());
     }
 
     #[test]
