@@ -233,12 +233,15 @@ impl MotionCore {
     /// Runs a batch of rows `[t, gx, gy, gz, ax, ay, az]` and writes one estimate per row into
     /// `out` (`OUTPUT_STRIDE` numbers each). A trailing partial row is ignored and counted.
     pub fn push_batch(&mut self, rows: &[f64], out: &mut Vec<f64>) {
-        out.clear();
         let chunks = rows.chunks_exact(INPUT_STRIDE);
         if !chunks.remainder().is_empty() {
             self.counters.ignored += 1;
         }
-        out.resize(rows.len() / INPUT_STRIDE * OUTPUT_STRIDE, 0.0);
+        // Every number is written below: what `out` held is kept, not zeroed first (batches of
+        // one size, as the app's, then fill nothing).
+        let n = rows.len() / INPUT_STRIDE * OUTPUT_STRIDE;
+        out.truncate(n);
+        out.resize(n, 0.0);
         for (row, est) in chunks.zip(out.chunks_exact_mut(OUTPUT_STRIDE)) {
             self.push(&MotionSample::from_row(row)).write(est);
         }
