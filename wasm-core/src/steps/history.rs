@@ -103,8 +103,9 @@ impl History {
 /// per grid step), of its square, and of the band-limited |a| squared.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Rotation {
-    /// Grid step, s, and the averages' gain per grid step.
-    h: f64,
+    /// 2 / the grid step, 1/s (the rate per unit of a rotation's vector part), and the averages'
+    /// gain per grid step.
+    two_over_h: f64,
     alpha: f64,
     /// The attitude at the last grid step.
     last_q: Option<UnitQuaternion<f64>>,
@@ -116,7 +117,14 @@ pub(super) struct Rotation {
 impl Rotation {
     /// For a grid step of `h` s.
     pub(super) fn new(h: f64) -> Self {
-        Rotation { h, alpha: 1.0 - (-h / TURN_TAU_S).exp(), last_q: None, rate_mean: Vector3::zeros(), rate_sq: 0.0, signal_sq: 0.0 }
+        Rotation {
+            two_over_h: 2.0 / h,
+            alpha: 1.0 - (-h / TURN_TAU_S).exp(),
+            last_q: None,
+            rate_mean: Vector3::zeros(),
+            rate_sq: 0.0,
+            signal_sq: 0.0,
+        }
     }
 
     /// One grid step: the attitude `q` (device → world) and the band-limited |a| `y`, m/s².
@@ -126,7 +134,8 @@ impl Rotation {
         let rate = match self.last_q {
             Some(last) => {
                 let d = (q * last.inverse()).into_inner();
-                let r = d.imag() * (2.0f64.copysign(d.w) / self.h);
+                // ±2/h: the same bits as ±2 divided by h, without a division per grid step.
+                let r = d.imag() * self.two_over_h.copysign(d.w);
                 // Faster is no rotation but a jump (the core restarting, a tilt or heading fix).
                 if r.norm_squared() <= MAX_TURN_RATE_RAD_S * MAX_TURN_RATE_RAD_S {
                     r
