@@ -26,7 +26,7 @@
 
 use crate::decay::Decay;
 use crate::frames::G;
-use crate::integration::{normalized, rotation, Advance};
+use crate::integration::{normalized, rotate, rotation, Advance};
 use crate::platform_rate::BiasWitness;
 use crate::rest::{low_pass, StillDelay};
 use crate::sample::all_finite;
@@ -502,7 +502,7 @@ impl FusedFilter {
 
     /// Feeds one accelerometer reading (device frame) seen at attitude `q`, `dt` s after the last.
     pub fn feed_accel(&mut self, q: &UnitQuaternion<f64>, accel: &Vector3<f64>, dt: f64, rest: bool) {
-        let world = q * accel;
+        let world = rotate(q, accel);
         let dt = dt.clamp(0.0, 1.0);
         let n = accel.norm();
         if rest && (0.9 * G..=1.1 * G).contains(&n) {
@@ -850,10 +850,10 @@ impl FusedFilter {
         let rot = rotation(&dtheta);
         *q = normalized(rot.into_inner() * q.into_inner());
         if let Some(a) = &mut self.state.accel_world_lp {
-            *a = rot * *a;
+            *a = rotate(&rot, a);
         }
         if let Some(a) = &mut self.state.accel_world_slow {
-            *a = rot * *a;
+            *a = rotate(&rot, a);
         }
         let b = self.state.bias + Vector3::from(dx.fixed_rows::<3>(3));
         let max = self.params.bias_max;

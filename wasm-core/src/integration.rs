@@ -67,6 +67,15 @@ pub fn rotation(rv: &Vector3<f64>) -> UnitQuaternion<f64> {
     UnitQuaternion::new_unchecked(Quaternion::from_parts(c, v * s))
 }
 
+/// `q * v`, the vector turned by `q`: nalgebra's formula, the same bits, but always inlined (its
+/// operator stays a call, with the vector returned through memory, in WebAssembly).
+#[inline(always)]
+pub fn rotate(q: &UnitQuaternion<f64>, v: &Vector3<f64>) -> Vector3<f64> {
+    let u = q.imag();
+    let t = u.cross(v) * 2.0;
+    t * q.w + u.cross(&t) + v
+}
+
 #[derive(Clone, Copy, Debug)]
 struct Rate {
     t: f64,
@@ -304,6 +313,22 @@ mod tests {
             let e = q.norm_squared() - 1.0;
             assert!(e.abs() < 1e-6);
             assert_eq!(normalized(q).into_inner(), q * (1.0 - 0.5 * e));
+        }
+    }
+
+    #[test]
+    fn rotate_is_nalgebras_product_bit_for_bit() {
+        let mut x = 0x9e3779b97f4a7c15u64;
+        let mut c = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64 * 20.0 - 10.0
+        };
+        for _ in 0..100_000 {
+            let q = UnitQuaternion::from_quaternion(Quaternion::new(c(), c(), c(), c()));
+            let v = Vector3::new(c(), c(), c());
+            assert_eq!(rotate(&q, &v), q * v);
         }
     }
 
