@@ -153,7 +153,7 @@ pub struct FusedParams {
     pub correction_tau_s: f64,
     /// A steady tilt-correction rate above this means a large bias, rad/s. Default 0.7°/s.
     pub large_bias_rate: f64,
-    /// The attitude's process noise grows by this × |`Advance::coarse`|²: the integration's own
+    /// The attitude's process noise grows by this × `Advance::coarse_sq`: the integration's own
     /// error, which a coarse or uneven sampling of fast motion (a janky page) makes large, and
     /// which the tilt corrections should not teach the bias. Default 0.3.
     pub coarse_noise: f64,
@@ -287,7 +287,7 @@ struct State {
     /// The largest rate over the interval last predicted, rad/s.
     rate: f64,
     correction_rate: Vector2<f64>,
-    /// Σ |`Advance::coarse`|² since the filter last ran, rad².
+    /// Σ `Advance::coarse_sq` since the filter last ran, rad².
     filter_coarse_sq: f64,
     last_heading_innovation: Option<f64>,
     heading_rate: f64,
@@ -411,7 +411,7 @@ impl FusedFilter {
     ) {
         let s = &mut self.state;
         s.filter_h += adv.h;
-        s.filter_coarse_sq += adv.coarse.norm_squared();
+        s.filter_coarse_sq += adv.coarse_sq;
         s.filter_rate_sq = s.filter_rate_sq.max((gyro - s.bias).norm_squared());
         if dt > 0.0 {
             let usual = *s.usual_dt.get_or_insert(dt);

@@ -91,10 +91,10 @@ pub struct Advance {
     pub gap: bool,
     /// The sample's time did not advance: it was not used.
     pub ignored: bool,
-    /// What this step's rotation would lose without its middle sample (rad, device frame, to
-    /// first order): a sample of the integration's own error at half the rate, large when fast
-    /// motion is sampled coarsely or unevenly (see `FusedParams::coarse_noise`).
-    pub coarse: Vector3<f64>,
+    /// |What this step's rotation would lose without its middle sample|² (rad², to first
+    /// order): a sample of the integration's own error at half the rate, large when fast motion
+    /// is sampled coarsely or unevenly (see `FusedParams::coarse_noise`).
+    pub coarse_sq: f64,
 }
 
 /// Pairs samples into RK4 steps. Rates are stored raw and the bias is subtracted when a step is
@@ -156,8 +156,8 @@ impl Rk4Stepper {
                 *q = rk4_step(q, &(start.w - bias), &(w_mid - bias), &(new.w - bias), h);
                 self.start = Some(new);
                 self.mid = None;
-                let coarse = coarse(&start, &mid, &new);
-                Advance { h, coarse, ..Advance::default() }
+                let coarse_sq = coarse(&start, &mid, &new).norm_squared();
+                Advance { h, coarse_sq, ..Advance::default() }
             }
         }
     }
