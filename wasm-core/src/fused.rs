@@ -165,10 +165,16 @@ pub struct FusedParams {
     pub heading_watch_tau_s: f64,
     /// Heading reference noise once a large bias is known, rad. Default 0.5.
     pub heading_noise: f64,
-    /// Heading reference noise while the gyro counts as calibrated, rad. Default 20.
+    /// Heading reference noise while the gyro counts as calibrated, rad. Default 3: a weak
+    /// pull, which over minutes of updates bounds the gyro's drift about the vertical.
     pub heading_noise_calibrated: f64,
     /// The least time between two heading updates, s. Default 0.5.
     pub heading_interval_s: f64,
+    /// While the gyro counts as calibrated, the reference is used only once its innovation has
+    /// moved slower than this for `heading_steady_s` (a compass swung by a magnet moves it
+    /// faster than a calibrated gyro drifts), rad/s; `None`: always. Default 5°/s, 5 s.
+    pub heading_steady_rate: Option<f64>,
+    pub heading_steady_s: f64,
     /// Heading innovations beyond this many σ are rejected. Default 3.
     pub heading_gate_sigma: f64,
     /// After this long of rejected heading innovations the reference's offset is anchored
@@ -218,12 +224,14 @@ impl Default for FusedParams {
             settle_s: 3.0,
             correction_tau_s: 5.0,
             large_bias_rate: 0.7f64.to_radians(),
-            coarse_noise: 0.3,
+            coarse_noise: 0.1,
             heading_watch_rate: None,
             heading_watch_tau_s: 20.0,
             heading_noise: 0.5,
-            heading_noise_calibrated: 20.0,
+            heading_noise_calibrated: 3.0,
             heading_interval_s: 0.5,
+            heading_steady_rate: Some(5f64.to_radians()),
+            heading_steady_s: 5.0,
             heading_gate_sigma: 3.0,
             heading_reanchor_s: 30.0,
         }
@@ -289,6 +297,8 @@ struct State {
     correction_rate: Vector2<f64>,
     /// Σ `Advance::coarse_sq` since the filter last ran, rad².
     filter_coarse_sq: f64,
+    /// Seconds the heading innovation has moved slower than `heading_steady_rate`.
+    heading_steady_s: f64,
     last_heading_innovation: Option<f64>,
     heading_rate: f64,
     large_bias: bool,
@@ -348,6 +358,7 @@ impl FusedFilter {
             rate: 0.0,
             correction_rate: Vector2::zeros(),
             filter_coarse_sq: 0.0,
+            heading_steady_s: 0.0,
             last_heading_innovation: None,
             heading_rate: 0.0,
             large_bias: false,
@@ -729,6 +740,11 @@ impl FusedFilter {
     /// The bias a span between two platform orientations implies (see platform_rate.rs).
     pub fn correct_platform_bias(&mut self, q: &mut UnitQuaternion<f64>, w: &BiasWitness) {
         let p = &self.params;
+        // A compass that swings the platform's heading (see `heading_steady_rate`) makes its
+        // spans err as much: a calibrated gyro waits for it to settle.
+        if !self.state.large_bias && self.state.heading_ref.is_some() && !self.heading_steady() {
+            return;
+        }
         let noise = if self.state.large_bias { p.platform_bias_noise } else { p.platform_bias_noise_calibrated };
         let Some(noise) = noise else { return };
         let r = w.bias - self.state.bias;
@@ -736,6 +752,12 @@ impl FusedFilter {
         hm.fixed_view_mut::<3, 3>(0, 3).fill_with_identity();
         let rm = SMatrix::<f64, 3, 3>::identity() * (noise.powi(2) / w.span_s.max(0.1));
         self.update(q, r, hm, rm, self.params.platform_bias_gate, [true; N]);
+    }
+
+    /// The platform's heading has moved steadily against ours for `heading_steady_s` (or
+    /// steadiness is not asked for).
+    fn heading_steady(&self) -> bool {
+        self.params.heading_steady_rate.is_none() || self.state.heading_steady_s >= self.params.heading_steady_s
     }
 
     /// Heading correction from the platform's absolute orientation (device → its own z-up world).
@@ -761,9 +783,18 @@ impl FusedFilter {
                 self.enter_large_bias();
             }
         }
+        if let Some(limit) = self.params.heading_steady_rate {
+            let steady = self.state.last_heading_innovation.is_some_and(|prev| wrap(r - prev).abs() <= limit * interval);
+            self.state.heading_steady_s = if steady { self.state.heading_steady_s + interval } else { 0.0 };
+        }
         self.state.last_heading_innovation = Some(r);
-        // With a calibrated gyro, two minutes of gyro heading beat an indoor compass: the reference
-        // then only bounds long-term drift. With a large bias it is the bias's best witness.
+        // (With a large bias the gyro itself drifts that fast: the reference is its witness.)
+        if !self.state.large_bias && self.params.heading_steady_rate.is_some() && self.state.heading_steady_s < self.params.heading_steady_s
+        {
+            return;
+        }
+        // With a calibrated gyro, a minute of gyro heading beats an indoor compass: the steady
+        // reference only bounds long-term drift. With a large bias it is the bias's best witness.
         let noise = if self.state.large_bias { self.params.heading_noise } else { self.params.heading_noise_calibrated };
         let s = self.state.p[(2, 2)] + noise.powi(2);
         if r * r > self.params.heading_gate_sigma.powi(2) * s {
@@ -943,6 +974,30 @@ mod tests {
         let err = (f.state.p - want).abs().max();
         assert!(err < 1e-15, "largest difference {err:e}");
         assert!((q.norm() - 1.0).abs() < 1e-12);
+    }
+
+    /// Calibrated: a reference that moves away slowly pulls the heading; one that swings (a
+    /// compass by a magnet) is not used.
+    #[test]
+    fn a_calibrated_gyro_takes_only_a_steady_heading_reference() {
+        let yaw_of = |q: &UnitQuaternion<f64>| 2.0 * q.k.atan2(q.w);
+        let run = |reference: &dyn Fn(usize) -> f64| {
+            let mut f = FusedFilter::new(FusedParams::default(), 0.5);
+            let mut q = UnitQuaternion::identity();
+            for k in 0..240 {
+                f.predict(&q, 0.5, 0.0, 0.0);
+                let q_ref = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), reference(k));
+                f.correct_heading(&mut q, &q_ref);
+            }
+            assert!(!f.large_bias());
+            yaw_of(&q)
+        };
+        // 0.5°/s away from the gyro for two minutes: pulled part of the 60°.
+        let steady = run(&|k| (0.25 * k as f64).to_radians());
+        assert!(steady > 5f64.to_radians(), "steady: {}", steady.to_degrees());
+        // ±20° every half second: never used.
+        let swinging = run(&|k| if k % 2 == 0 { 0.35 } else { -0.35 });
+        assert!(swinging.abs() < 1e-9, "swinging: {}", swinging.to_degrees());
     }
 
     /// Calibrated, one span barely moves the bias; minutes of spans that agree do teach it.
