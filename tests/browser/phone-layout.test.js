@@ -1,8 +1,9 @@
 // The phone's screen, portrait 390×844 and landscape 844×390: in every state a person meets
 // (the Start panel, looking around with ways on out of view, the menu, a replayed walk with its
-// messages, the details, an unusable tour) every button and link is at least 44×44 CSS px, no
-// control overlaps another, the title, or a message or panel it is not part of, and none is cut
-// off by the screen's edge. With PANOWALK_SHOTS=<dir> each state is also saved as a screenshot.
+// messages and its menu, the details, an unusable tour) every button and link is at least 44×44
+// CSS px, no control overlaps another, the title, or a message or panel it is not part of, none is
+// cut off by the screen's edge, and none cuts its own text short (a select: its longest option).
+// With PANOWALK_SHOTS=<dir> each state is also saved as a screenshot.
 
 import test from "node:test";
 import assert from "node:assert/strict";
@@ -31,7 +32,15 @@ function layoutReport() {
       r.width > 0 && r.height > 0 && getComputedStyle(el).visibility !== "hidden" && el.closest("[hidden]") === null
     );
   };
-  const menuOpen = !document.getElementById("menu").hidden;
+  const menu = document.getElementById("menu");
+  const menuOpen = !menu.hidden;
+  // The menu scrolls when it is taller than the screen: what lies past its fold is checked once
+  // scrolled to (the test looks at its top and its end).
+  const inMenuView = (el) => {
+    if (!menu.contains(el)) return true;
+    const r = el.getBoundingClientRect(), m = menu.getBoundingClientRect();
+    return r.top >= m.top - 0.5 && r.bottom <= m.bottom + 0.5;
+  };
   const describe = (el) => {
     const r = el.getBoundingClientRect();
     const name = el.id ? `#${el.id}` : `${el.tagName.toLowerCase()}.${[...el.classList].join(".")}`;
@@ -49,18 +58,31 @@ function layoutReport() {
   // With the menu open the rest of the view is behind its scrim: only the header and the menu count.
   const controls = [...document.querySelectorAll(CONTROLS)]
     .filter(shown)
+    .filter(inMenuView)
     .filter((el) => !menuOpen || el.closest("#menu, #top"));
   const surfaces = [...document.querySelectorAll(SURFACES)].filter(shown);
   const problems = [];
   const overlap = (a, b) =>
     Math.min(a.right, b.right) - Math.max(a.left, b.left) > 0.5 &&
     Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top) > 0.5;
+  // A select is as wide as its longest option when nothing constrains it: narrower cuts that option.
+  const textCut = (el) => {
+    if (el.tagName !== "SELECT") return el.scrollWidth > el.clientWidth + 1 || el.scrollHeight > el.clientHeight + 1;
+    const free = el.cloneNode(true);
+    free.removeAttribute("id");
+    free.style.cssText = "position: absolute; visibility: hidden; width: auto; min-width: 0; max-width: none";
+    el.after(free);
+    const needed = free.getBoundingClientRect().width;
+    free.remove();
+    return needed > el.getBoundingClientRect().width + 0.5;
+  };
   const boxes = controls.map((el) => ({ el, box: describe(el) }));
   for (const { el, box } of boxes) {
     if (box.width < 44 || box.height < 44)
       problems.push(`${box.name} is ${box.width.toFixed(0)}×${box.height.toFixed(0)} px`);
     if (box.left < -0.5 || box.top < -0.5 || box.right > innerWidth + 0.5 || box.bottom > innerHeight + 0.5)
       problems.push(`${box.name} is cut off by the screen's edge`);
+    if (textCut(el)) problems.push(`${box.name} cuts its text short`);
     for (const s of surfaces) {
       if (s.contains(el) || el.contains(s)) continue;
       if (menuOpen && !s.closest("#menu, #top")) continue;
@@ -153,6 +175,14 @@ test(
         await walk.goto(`${server.url}/?replay=/logs/walk.jsonl`);
         await waitState(walk, (s) => s.walking?.kind === "nowhere" && s.walking.visible, null, LOAD);
         await check(walk, size, "walking");
+        // Its menu: the replay's own items too (Follow the recording, Recording held).
+        await waitState(walk, (s) => s.screenGuess?.angle != null, null, LOAD);
+        await walk.click("#menu-button");
+        await waitState(walk, (s) => s.menuOpen, null, LOAD);
+        const menu = await check(walk, size, "replay-menu");
+        assert.ok(menu.controls.some((c) => c.startsWith("#replay-screen ")), "the menu offers Recording held");
+        await walk.evaluate(() => document.getElementById("menu").scrollTo(0, 1e6)); // its end, if it scrolls
+        await check(walk, size, "replay-menu-end");
         await walk.close();
 
         const broken = await context.newPage();
