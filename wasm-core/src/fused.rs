@@ -14,10 +14,13 @@
 //!   the accelerometer is the tilt measurement instead; a tilt rejected for long, or that the slow
 //!   mean keeps saying is off, snaps to it (heading kept).
 //! - At rest: the low-passed raw gyro measures the bias directly.
-//! - Platform bias aid: once the bias is known to be large, the bias that spans between two
-//!   platform orientations imply (platform_rate.rs) is measured, all three components.
+//! - Platform bias aid: the bias that spans between two platform orientations imply
+//!   (platform_rate.rs) is measured, all three components: firmly once the bias is known to be
+//!   large, weakly before (a calibrated gyro's bias is smaller than what the spans err by).
 //! - Heading aid (optional): the platform's absolute orientation as a slow, gated reference for the
-//!   heading about world z; its heading offset is anchored at the first reading.
+//!   heading about world z; its heading offset is anchored at the first reading. While the gyro
+//!   counts as calibrated it only bounds long-term drift, and only while it moves steadily.
+//! - The integration's own error (what each step would lose at half the rate) is process noise.
 //!
 //! As VQF is laid out: [`FusedParams`] (tuning), `Coefficients` (derived from them once) and
 //! `State` (all it learns). The filter also schedules itself: the core hands it every RK4 step
