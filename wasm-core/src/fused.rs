@@ -158,7 +158,7 @@ pub struct FusedParams {
     pub large_bias_rate: f64,
     /// The attitude's process noise grows by this × `Advance::coarse_sq`: the integration's own
     /// error, which a coarse or uneven sampling of fast motion (a janky page) makes large, and
-    /// which the tilt corrections should not teach the bias. Default 0.3.
+    /// which the tilt corrections should not teach the bias. Default 0.1.
     pub coarse_noise: f64,
     /// A steady heading-innovation rate above this means a large vertical bias, rad/s; `None`:
     /// the heading innovations are not watched. Default `None` (indoor compasses swing too much).
@@ -792,8 +792,7 @@ impl FusedFilter {
         }
         self.state.last_heading_innovation = Some(r);
         // (With a large bias the gyro itself drifts that fast: the reference is its witness.)
-        if !self.state.large_bias && self.params.heading_steady_rate.is_some() && self.state.heading_steady_s < self.params.heading_steady_s
-        {
+        if !self.state.large_bias && !self.heading_steady() {
             return;
         }
         // With a calibrated gyro, a minute of gyro heading beats an indoor compass: the steady
